@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.20)
+project(hongsim VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
+
+# MuJoCo 2.2.2 is the only version Debian 12 ships; the project relies on its API and
+# its lack of engine plugins (DESIGN §3), so the version is pinned.
+find_package(mujoco 2.2.2 EXACT REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+
+# The library: one folder per architectural layer (sim, physics, sensors, fsw, stand, bench, io).
+file(GLOB_RECURSE HONGSIM_LIB_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/src/sim/*.cpp ${CMAKE_SOURCE_DIR}/src/physics/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/sensors/*.cpp ${CMAKE_SOURCE_DIR}/src/fsw/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/stand/*.cpp ${CMAKE_SOURCE_DIR}/src/bench/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
+add_library(hongsim_core STATIC ${HONGSIM_LIB_SOURCES})
+target_include_directories(hongsim_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(hongsim_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp
+  nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(hongsim_core PUBLIC
+  HONGSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HONGSIM_VERSION="${PROJECT_VERSION}")
+
+file(GLOB HONGSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(hongsim ${HONGSIM_CLI_SOURCES})
+target_link_libraries(hongsim PRIVATE hongsim_core CLI11::CLI11)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
