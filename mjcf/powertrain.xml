@@ -1,12 +1,12 @@
 <mujoco>
   <custom>
-    <!-- 6S 2600 mAh LiPo (paper, Table I). Internal resistance: ~3.5 mOhm/cell for a
-         35C pack + connectors and leads (estimate). Open-circuit voltage per cell vs state of
+    <!-- 6S 2600 mAh LiPo (paper, Table I). Internal resistance: ~5 mOhm/cell for a
+         used 35C pack + XT60 and leads (estimate). Open-circuit voltage per cell vs state of
          charge: typical LiPo discharge curve at low rate (estimate from published LiPo data). -->
     <numeric name="battery.enabled" data="1"/>
     <numeric name="battery.cells" data="6"/>
     <numeric name="battery.capacity_ah" data="2.6"/>
-    <numeric name="battery.internal_resistance_ohm" data="0.025"/>
+    <numeric name="battery.internal_resistance_ohm" data="0.04"/>
     <numeric name="battery.initial_soc" data="0.85"/>
     <numeric name="battery.ocv_soc" data="0 0.05 0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8 0.9 1.0"/>
     <numeric name="battery.ocv_cell_v" data="3.27 3.61 3.69 3.73 3.77 3.79 3.82 3.87 3.92 4.00 4.08 4.20"/>

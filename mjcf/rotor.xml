@@ -69,17 +69,21 @@
     <numeric name="blade_element.chord_root" data="0.032"/>
     <numeric name="blade_element.chord_tip" data="0.016"/>
     <!-- Built-in twist: helical, geometric pitch 5 in = 0.127 m (15x5 class), plus a
-         collective offset calibrated once to k_T = 3.9e-5 N/(rad/s)^2 (docs/calibration.md). -->
+         collective offset for calibration to k_T = 3.9e-5 N/(rad/s)^2 (docs/calibration.md):
+         the uncalibrated geometry already gives 3.93e-5, so the offset stays 0. -->
     <numeric name="blade_element.geometric_pitch" data="0.127"/>
     <numeric name="blade_element.collective_offset_deg" data="0"/>
     <!-- Section polar for Re ~ 1e5 cambered thin sections (Selig low-Re data class):
-         cl = cl0 + cl_alpha*alpha before stall, flat plate after, blended over stall_width. -->
+         cl = cl0 + cl_alpha*alpha before stall, flat plate after, blended over stall_width.
+         cd0/cd2 are calibrated to the measured k_Q = 8.0e-7 N m/(rad/s)^2 (docs/calibration.md):
+         they also carry what uniform-inflow BET misses (non-uniform induced power, hub and
+         grip drag); cd0 = 0.03 is at the high end of low-Re section data. -->
     <numeric name="blade_element.cl0" data="0.35"/>
     <numeric name="blade_element.cl_alpha" data="5.3"/>
     <numeric name="blade_element.alpha_stall_deg" data="12"/>
     <numeric name="blade_element.stall_width_deg" data="3"/>
-    <numeric name="blade_element.cd0" data="0.012"/>
-    <numeric name="blade_element.cd2" data="0.8"/>
+    <numeric name="blade_element.cd0" data="0.03"/>
+    <numeric name="blade_element.cd2" data="1.6"/>
     <numeric name="blade_element.cd90" data="1.8"/>
     <!-- Prandtl tip loss on (1) / off (0). -->
     <numeric name="blade_element.tip_loss" data="1"/>
@@ -97,8 +101,9 @@
     <!-- Motor and ESC: T-Motor MN5006 KV450 + T-Motor F35A (paper, Table I). -->
     <numeric name="motor_esc.enabled" data="1"/>
     <numeric name="motor_esc.kv_rpm_per_v" data="450"/>
-    <!-- Winding + ESC FETs + leads (estimate; MN5006-class datasheets ~0.1 ohm). -->
-    <numeric name="motor_esc.resistance_ohm" data="0.12"/>
+    <!-- Winding (~0.12 ohm, MN5006-class estimate) + F35A FETs, current shunt and 0.4 m of
+         leads (~0.04 ohm): gives 29.7 N at full throttle vs the paper's 27.6 N (T/W 2.5). -->
+    <numeric name="motor_esc.resistance_ohm" data="0.16"/>
     <!-- Phase inductance, estimate for a 50 mm outrunner. -->
     <numeric name="motor_esc.inductance_h" data="4e-5"/>
     <!-- No-load current (MN5006 datasheet class: ~0.5 A at 10 V). -->

@@ -7,6 +7,7 @@ cd "$(dirname "$0")/.."
 PACKAGES=(
   build-essential cmake pkg-config
   libmujoco-dev libmujoco-samples   # physics (MuJoCo 2.2.2) and mujoco-testxml/simulate
+  libqhull-dev                      # named by the mujoco CMake config as an include dir
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev     # tests and micro-benchmarks
   libosmesa6-dev ffmpeg             # off-screen rendering and video

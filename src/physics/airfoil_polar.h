@@ -1,0 +1,41 @@
+#pragma once
+// Section lift/drag polar over the full angle-of-attack circle: linear lift with quadratic
+// profile drag before stall, flat-plate normal force after, blended smoothly across stall
+// (the PX4 SIH / Gazebo LiftDrag family, parameterised from low-Re section data).
+// Tabulated at load so the per-element cost in the step loop is one lookup.
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <cmath>
+
+namespace hongsim {
+
+struct AirfoilPolarParams {
+  double cl0, cl_alpha, alpha_stall_rad, stall_width_rad, cd0, cd2, cd90;
+  static AirfoilPolarParams from_model(const mjModel* m, const char* prefix);
+};
+
+struct LiftDrag { double cl, cd; };
+
+// The analytic polar (exact, slower): used to build the table and by tests.
+LiftDrag airfoil_polar(const AirfoilPolarParams& p, double alpha_rad);
+
+class AirfoilPolarTable {
+ public:
+  static constexpr int kSize = 2881;  // 0.125 deg spacing over [-pi, pi]
+  explicit AirfoilPolarTable(const AirfoilPolarParams& p);
+  // alpha in [-pi, pi]; linear interpolation.
+  LiftDrag operator()(double alpha_rad) const {
+    const double x = (alpha_rad + M_PI) * inv_step_;
+    int i = static_cast<int>(x);
+    i = i < 0 ? 0 : (i > kSize - 2 ? kSize - 2 : i);
+    const double f = x - i;
+    return {cl_[i] + f * (cl_[i + 1] - cl_[i]), cd_[i] + f * (cd_[i + 1] - cd_[i])};
+  }
+
+ private:
+  double inv_step_;
+  std::array<double, kSize> cl_, cd_;
+};
+
+}  // namespace hongsim

@@ -1,0 +1,72 @@
+#pragma once
+// Blade-element aerodynamics of the swashplateless rotors (effect "blade_element"), with the
+// induced inflow ("induced_inflow") and rotor ground effect ("rotor_ground_effect") it needs.
+//
+// Each blade is a MuJoCo body on its passive skewed hinge. Every step, each spanwise element
+// takes its true velocity from the blade body's motion (vehicle motion, rotation, lead-lag,
+// hinge-induced pitch), the wind and the induced inflow; its angle of attack is the built-in
+// pitch (helical twist + collective offset) minus the inflow angle, measured in the blade's
+// own (hinge-rotated) frame; lift and drag from the polar are applied at the element points.
+// So the cyclic moment of a torque-modulated rotor emerges from the hinge dynamics.
+#include <mujoco/mujoco.h>
+
+#include <vector>
+
+#include "physics/airfoil_polar.h"
+#include "physics/induced_inflow.h"
+#include "physics/rotor_geometry.h"
+#include "sim/effect.h"
+#include "sim/state_layout.h"
+
+namespace hongsim {
+
+// Per-rotor quantities the effect publishes in d->userdata every step (for logs, the stand
+// and tests). Offsets relative to RotorAeroSlots::telemetry + 8 * rotor.
+struct RotorAeroTelemetry {
+  static constexpr int kThrust = 0;       // N, along the thrust axis (aerodynamic only)
+  static constexpr int kMoment1 = 1;      // 2: thrust first moment, rotor frame, N m
+  static constexpr int kShaftTorque = 3;  // N m, aerodynamic torque about the thrust axis
+  static constexpr int kInflowV0 = 4;     // m/s, induced velocity at the disc (after ground effect)
+  static constexpr int kGroundFactor = 5; // induced-velocity factor from ground effect
+  static constexpr int kSize = 8;
+};
+
+class BladeElementRotor final : public Effect {
+ public:
+  BladeElementRotor(const mjModel* m, StateLayout& layout);
+
+  std::string_view name() const override { return "blade_element"; }
+  void reset(const mjModel* m, mjData* d) const override;
+  void step(const mjModel* m, mjData* d, const StepContext& ctx) const override;
+
+  const std::vector<RotorRef>& rotors() const { return rotors_; }
+  double radius() const { return radius_; }
+  const double* telemetry(const mjData* d, int rotor) const {
+    return d->userdata + telemetry_offset_ + RotorAeroTelemetry::kSize * rotor;
+  }
+  InflowState inflow_state(const mjData* d, int rotor) const;
+
+ private:
+  struct Element {
+    double s_m;          // distance from the hinge along the blade span
+    double r_m;          // distance from the shaft axis
+    double chord_dr;     // chord * element width, m^2
+    double pitch_rad;    // built-in pitch: helical twist + collective offset
+  };
+  static constexpr int kTipLossSamples = 81;
+  static constexpr double kTipLossMaxLambda = 0.4;
+
+  double tip_loss(int element, double lambda) const;
+
+  std::vector<RotorRef> rotors_;
+  std::vector<Element> elements_;
+  std::vector<double> tip_loss_table_;  // [element][lambda sample]
+  AirfoilPolarTable polar_;
+  double rho_, radius_;
+  bool aero_on_, inflow_on_, ground_on_;
+  InflowModel inflow_model_;
+  double min_height_ratio_;
+  int inflow_offset_, telemetry_offset_;
+};
+
+}  // namespace hongsim

@@ -1,0 +1,41 @@
+#include "sim/model.h"
+
+#include <stdexcept>
+
+#include "sim/mujoco_errors.h"
+#include "sim/params.h"
+
+namespace hongsim {
+
+ModelPtr load_model(const std::filesystem::path& mjcf) {
+  install_mujoco_handlers();
+  if (!std::filesystem::exists(mjcf))
+    throw std::runtime_error(mjcf.string() + ": no such MJCF file");
+  char error[1024] = "";
+  ModelPtr m(mj_loadXML(mjcf.string().c_str(), nullptr, error, sizeof(error)));
+  if (!m) throw std::runtime_error(mjcf.string() + ": MJCF error: " + error);
+  try {
+    validate_params(m.get());
+  } catch (const std::exception& e) {
+    throw std::runtime_error(mjcf.string() + ": " + e.what());
+  }
+  return m;
+}
+
+std::filesystem::path bundled_model(const std::string& file_name) {
+  return std::filesystem::path(HONGSIM_SOURCE_DIR) / "mjcf" / file_name;
+}
+
+int optional_id(const mjModel* m, mjtObj type, const std::string& name) {
+  return mj_name2id(m, type, name.c_str());
+}
+
+int require_id(const mjModel* m, mjtObj type, const std::string& name) {
+  const int id = optional_id(m, type, name);
+  if (id < 0)
+    throw std::runtime_error(std::string("model has no ") + mju_type2Str(type) + " named '" +
+                             name + "'");
+  return id;
+}
+
+}  // namespace hongsim

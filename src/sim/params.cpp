@@ -1,0 +1,182 @@
+#include "sim/params.h"
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace hongsim {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::vector<ParamSpec> build_catalog() {
+  auto sw = [](const std::string& effect) {
+    return ParamSpec{effect + ".enabled", 1, 0, 1, true, "switch: 1 on, 0 off"};
+  };
+  return {
+      {"air.density", 1, 0.5, 1.5, false, "kg/m^3"},
+
+      sw("blade_element"),
+      {"blade_element.n_elements", 1, 4, 40, true, "spanwise elements per blade"},
+      {"blade_element.tip_radius", 1, 0.05, 1.0, false, "m, rotor radius R"},
+      {"blade_element.root_radius", 1, 0.005, 0.5, false, "m, start of the aerodynamic blade"},
+      {"blade_element.chord_root", 1, 0.003, 0.2, false, "m, chord at root_radius"},
+      {"blade_element.chord_tip", 1, 0.003, 0.2, false, "m, chord at tip_radius"},
+      {"blade_element.geometric_pitch", 1, 0.0, 1.0, false, "m per revolution, helical twist"},
+      {"blade_element.collective_offset_deg", 1, -15, 15, false, "deg added to the twist"},
+      {"blade_element.cl0", 1, -0.5, 1.0, false, "section lift coefficient at alpha 0"},
+      {"blade_element.cl_alpha", 1, 2.0, 7.0, false, "1/rad, pre-stall lift slope"},
+      {"blade_element.alpha_stall_deg", 1, 5, 25, false, "deg, stall angle"},
+      {"blade_element.stall_width_deg", 1, 0.5, 10, false, "deg, blend width into flat plate"},
+      {"blade_element.cd0", 1, 0.002, 0.1, false, "profile drag at alpha 0"},
+      {"blade_element.cd2", 1, 0.0, 5.0, false, "1/rad^2, quadratic profile drag"},
+      {"blade_element.cd90", 1, 1.0, 2.2, false, "flat-plate normal-force coefficient"},
+      {"blade_element.tip_loss", 1, 0, 1, true, "Prandtl tip loss on/off"},
+
+      sw("induced_inflow"),
+      {"induced_inflow.model", 1, 1, 2, true, "1 uniform momentum, 2 Pitt-Peters dynamic"},
+
+      sw("rotor_ground_effect"),
+      {"rotor_ground_effect.min_height_ratio", 1, 0.25, 2.0, false, "clamp of z/R"},
+
+      sw("motor_esc"),
+      {"motor_esc.kv_rpm_per_v", 1, 50, 5000, false, "rpm/V"},
+      {"motor_esc.resistance_ohm", 1, 0.005, 2.0, false, "ohm, winding + ESC + leads"},
+      {"motor_esc.inductance_h", 1, 1e-6, 1e-3, false, "H, phase inductance"},
+      {"motor_esc.no_load_current_a", 1, 0.0, 5.0, false, "A"},
+      {"motor_esc.current_limit_a", 1, 1.0, 200.0, false, "A, ESC current limit"},
+      {"motor_esc.latency_s", 1, 0.0, 0.01, false, "s, command-to-PWM latency"},
+
+      sw("battery"),
+      {"battery.cells", 1, 1, 14, true, "series cells"},
+      {"battery.capacity_ah", 1, 0.1, 100, false, "Ah"},
+      {"battery.internal_resistance_ohm", 1, 0.0, 1.0, false, "ohm, pack + leads"},
+      {"battery.initial_soc", 1, 0.0, 1.0, false, "state of charge at reset"},
+      {"battery.ocv_soc", 0, 0.0, 1.0, false, "table: state of charge"},
+      {"battery.ocv_cell_v", 0, 2.5, 4.4, false, "table: open-circuit cell voltage, V"},
+
+      {"encoder.rate_hz", 1, 50, 10000, false, "Hz, PWM frame rate"},
+      {"encoder.bits", 1, 8, 16, true, "resolution"},
+      {"encoder.offset_residual_deg", 1, -10, 10, false, "deg, residual after calibration"},
+      {"encoder.pwm_latency", 1, 0, 1, true, "1: reading available at the PWM falling edge"},
+
+      sw("servo"),
+      {"servo.update_hz", 1, 10, 1000, false, "Hz, PWM frame rate"},
+      {"servo.rate_limit_deg_s", 1, 10, 5000, false, "deg/s"},
+      {"servo.deadband_deg", 1, 0.0, 5.0, false, "deg"},
+      {"servo.max_deflection_deg", 1, 1, 60, false, "deg, +- mechanical limit"},
+
+      {"imu.rate_hz", 1, 100, 8000, false, "Hz"},
+      {"imu.gyro_noise_density", 1, 0, 0.1, false, "rad/s/sqrt(Hz)"},
+      {"imu.accel_noise_density", 1, 0, 1.0, false, "m/s^2/sqrt(Hz)"},
+      {"imu.gyro_bias_sigma", 1, 0, 0.5, false, "rad/s"},
+      {"imu.accel_bias_sigma", 1, 0, 2.0, false, "m/s^2"},
+      {"imu.gyro_bias_walk", 1, 0, 0.1, false, "rad/s/sqrt(s)"},
+      {"imu.accel_bias_walk", 1, 0, 1.0, false, "m/s^2/sqrt(s)"},
+  };
+}
+
+std::string_view effect_of(std::string_view name) {
+  return name.substr(0, name.find('.'));
+}
+
+int numeric_id(const mjModel* m, std::string_view name) {
+  return mj_name2id(m, mjOBJ_NUMERIC, std::string(name).c_str());
+}
+
+void check_values(const ParamSpec& spec, const double* v, int n) {
+  if (spec.size > 0 && n != spec.size) {
+    std::ostringstream os;
+    os << "parameter '" << spec.name << "' has " << n << " values, expected " << spec.size;
+    throw std::runtime_error(os.str());
+  }
+  for (int i = 0; i < n; ++i) {
+    const bool whole = std::floor(v[i]) == v[i];
+    if (!std::isfinite(v[i]) || v[i] < spec.min || v[i] > spec.max || (spec.integer && !whole)) {
+      std::ostringstream os;
+      os << "parameter '" << spec.name << "' = " << v[i] << " is out of range ["
+         << spec.min << ", " << spec.max << "]" << (spec.integer ? " (whole numbers)" : "")
+         << " (" << spec.doc << ")";
+      throw std::runtime_error(os.str());
+    }
+  }
+}
+
+}  // namespace
+
+const std::vector<ParamSpec>& param_catalog() {
+  static const std::vector<ParamSpec> catalog = build_catalog();
+  return catalog;
+}
+
+const ParamSpec* find_param_spec(std::string_view name) {
+  for (const auto& s : param_catalog())
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+void validate_params(const mjModel* m) {
+  std::set<std::string, std::less<>> effects_present;
+  for (int i = 0; i < m->nnumeric; ++i) {
+    const std::string name = m->names + m->name_numericadr[i];
+    const ParamSpec* spec = find_param_spec(name);
+    if (!spec) throw std::runtime_error("unknown <custom> parameter '" + name + "'");
+    check_values(*spec, m->numeric_data + m->numeric_adr[i], m->numeric_size[i]);
+    effects_present.insert(std::string(effect_of(name)));
+  }
+  // An effect present in the model must be complete: no silent defaults.
+  for (const auto& spec : param_catalog()) {
+    if (effects_present.count(effect_of(spec.name)) && numeric_id(m, spec.name) < 0)
+      throw std::runtime_error("missing <custom> parameter '" + spec.name + "' (" + spec.doc +
+                               ")");
+  }
+  if (has_param(m, "battery.ocv_soc") &&
+      param_vector(m, "battery.ocv_soc").size() != param_vector(m, "battery.ocv_cell_v").size())
+    throw std::runtime_error("battery.ocv_soc and battery.ocv_cell_v differ in length");
+}
+
+bool has_param(const mjModel* m, std::string_view name) { return numeric_id(m, name) >= 0; }
+
+bool has_effect_params(const mjModel* m, std::string_view effect) {
+  for (int i = 0; i < m->nnumeric; ++i)
+    if (effect_of(m->names + m->name_numericadr[i]) == effect) return true;
+  return false;
+}
+
+double param(const mjModel* m, std::string_view name) {
+  const int id = numeric_id(m, name);
+  if (id < 0) throw std::runtime_error("model has no <custom> parameter '" + std::string(name) + "'");
+  return m->numeric_data[m->numeric_adr[id]];
+}
+
+std::vector<double> param_vector(const mjModel* m, std::string_view name) {
+  const int id = numeric_id(m, name);
+  if (id < 0) throw std::runtime_error("model has no <custom> parameter '" + std::string(name) + "'");
+  const double* v = m->numeric_data + m->numeric_adr[id];
+  return {v, v + m->numeric_size[id]};
+}
+
+bool effect_enabled(const mjModel* m, std::string_view effect) {
+  const std::string name = std::string(effect) + ".enabled";
+  return has_param(m, name) && param(m, name) != 0.0;
+}
+
+void set_param(mjModel* m, std::string_view name, const std::vector<double>& values) {
+  const ParamSpec* spec = find_param_spec(name);
+  if (!spec) throw std::runtime_error("unknown parameter '" + std::string(name) + "'");
+  const int id = numeric_id(m, name);
+  if (id < 0)
+    throw std::runtime_error("parameter '" + std::string(name) + "' is not part of this model");
+  if (static_cast<int>(values.size()) != m->numeric_size[id]) {
+    std::ostringstream os;
+    os << "parameter '" << name << "' needs " << m->numeric_size[id] << " values, got "
+       << values.size();
+    throw std::runtime_error(os.str());
+  }
+  check_values(*spec, values.data(), static_cast<int>(values.size()));
+  std::copy(values.begin(), values.end(), m->numeric_data + m->numeric_adr[id]);
+}
+
+}  // namespace hongsim

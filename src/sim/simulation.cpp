@@ -1,0 +1,50 @@
+#include "sim/simulation.h"
+
+#include "physics/blade_element_rotor.h"
+#include "physics/powertrain.h"
+#include "physics/rotor_geometry.h"
+#include "sim/mujoco_errors.h"
+
+namespace hongsim {
+
+Simulation::Simulation(ModelPtr model, std::string name)
+    : model_(std::move(model)), name_(std::move(name)) {
+  const mjModel* m = model_.get();
+  n_rotors_ = static_cast<int>(find_rotors(m).size());
+  throttle_slot_ = layout_.reserve("input.throttle", n_rotors_);
+  if (n_rotors_ > 0) {
+    auto powertrain = std::make_unique<Powertrain>(m, layout_, throttle_slot_);
+    powertrain_ = powertrain.get();
+    effects_.push_back(std::move(powertrain));
+    auto aero = std::make_unique<BladeElementRotor>(m, layout_);
+    rotor_aero_ = aero.get();
+    effects_.push_back(std::move(aero));
+  }
+  layout_.check_fits(m);
+  data_.reset(mj_makeData(m));
+  reset();
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::reset() {
+  mj_resetData(model_.get(), data_.get());
+  for (const auto& e : effects_) e->reset(model_.get(), data_.get());
+  clear_mujoco_warnings(data_.get());
+}
+
+void Simulation::step1() { mj_step1(model_.get(), data_.get()); }
+
+void Simulation::apply_effects() {
+  mjData* d = data_.get();
+  mju_zero(d->xfrc_applied, 6 * model_->nbody);
+  if (!effects_on_) return;
+  for (const auto& e : effects_) e->step(model_.get(), d, ctx_);
+}
+
+void Simulation::step2() {
+  mj_step2(model_.get(), data_.get());
+  check_mujoco_warnings(data_.get(), name_);
+}
+
+}  // namespace hongsim

@@ -1,0 +1,69 @@
+#pragma once
+// One simulated vehicle (or stand): the MuJoCo model and data plus the physics effects
+// built from the model's parameters. A physics step is
+//   mj_step1 (positions, velocities, pos/vel sensors) -> host hook (flight software,
+//   sensors) -> effects add forces and advance their state -> mj_step2 (accelerations,
+//   integration).
+// Actuator inputs (ESC throttles, servo PWM commands) are written by the host into
+// d->userdata slots, so mj_copyData captures the complete state.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/effect.h"
+#include "sim/environment.h"
+#include "sim/model.h"
+#include "sim/state_layout.h"
+
+namespace hongsim {
+
+class BladeElementRotor;
+class Powertrain;
+
+class Simulation {
+ public:
+  explicit Simulation(ModelPtr model, std::string name = "simulation");
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  const mjModel* model() const { return model_.get(); }
+  mjModel* mutable_model() { return model_.get(); }
+  mjData* data() { return data_.get(); }
+  const mjData* data() const { return data_.get(); }
+  const std::string& name() const { return name_; }
+
+  void reset();
+  void step() { step1(); apply_effects(); step2(); }
+  void step1();
+  void apply_effects();
+  void step2();  // throws MujocoWarning if MuJoCo warned (e.g. diverged)
+
+  // Bare mj_step mode for the benchmark: all effects off, xfrc_applied left at zero.
+  void set_effects_on(bool on) { effects_on_ = on; }
+
+  void set_wind(const WindField* wind) { ctx_.wind = wind ? wind : &still_air_; }
+  int n_rotors() const { return n_rotors_; }
+  void set_throttle(int rotor, double u) { data_->userdata[throttle_slot_ + rotor] = u; }
+  double throttle(int rotor) const { return data_->userdata[throttle_slot_ + rotor]; }
+
+  const BladeElementRotor& rotor_aero() const { return *rotor_aero_; }
+  const Powertrain& powertrain() const { return *powertrain_; }
+  const StateLayout& layout() const { return layout_; }
+
+ private:
+  ModelPtr model_;
+  DataPtr data_;
+  std::string name_;
+  StateLayout layout_;
+  std::vector<std::unique_ptr<Effect>> effects_;
+  const BladeElementRotor* rotor_aero_ = nullptr;
+  const Powertrain* powertrain_ = nullptr;
+  UniformWind still_air_;
+  StepContext ctx_{&still_air_};
+  int n_rotors_ = 0;
+  int throttle_slot_ = 0;
+  bool effects_on_ = true;
+};
+
+}  // namespace hongsim
