@@ -22,18 +22,24 @@
       <default class="rotor_hub">
         <geom type="cylinder" size="0.016 0.009" mass="0.030"/>
       </default>
-      <!-- Passive skewed hinge. Axis (sin d, 0, -cos d) in the blade frame, skew d = 45 deg
-           (HKU PULSAR hub bore 45.0 deg; NTNU rotor URDF axes (+-0.707, 0, +-0.707)):
-           lagging raises blade 1's pitch and lowers blade 2's (same axis line in the hub).
+      <!-- Passive skewed hinge, skew d = 45 deg from the shaft (HKU PULSAR hub bore 45.0 deg;
+           NTNU rotor URDF axes (+-0.707, 0, +-0.707)). In the blade frame the axis is
+           (sin d, 0, -cos d) for blade 1 and (sin d, 0, +cos d) for blade 2 - the same line
+           through the hub - so lagging raises blade 1's pitch and lowers blade 2's, and a
+           once-per-revolution lag makes a steady thrust difference across the disc. With one
+           axis for both (a "symmetric" hub) the blades change pitch together: thrust
+           oscillates and no cyclic moment appears.
            Stops +-20 deg (DESIGN 4.2). Limit solref 0.0002 s (= 2 dt, MuJoCo's safe minimum)
            with a hard solimp so a stop never lets the hinge pass by more than 1 deg.
            frictionloss: ball + thrust bearings of the improved hub (paper II-B), mu ~ 0.0015
            on the ~260 N centrifugal load at a 4 mm bore radius => 1.5e-3 N m.
            damping: grease film, estimate 1e-5 N m s/rad. -->
       <default class="blade_hinge">
-        <joint type="hinge" axis="0.70710678 0 -0.70710678" limited="true" range="-20 20"
+        <joint type="hinge" limited="true" range="-20 20"
                damping="1e-5" frictionloss="1.5e-3"
                solreflimit="0.0002 1" solimplimit="0.99 0.9999 0.0005"/>
+        <default class="blade1_hinge"><joint axis="0.70710678 0 -0.70710678"/></default>
+        <default class="blade2_hinge"><joint axis="0.70710678 0 0.70710678"/></default>
       </default>
       <!-- Blade body = side hub (blade grip with its ball and thrust bearings, 6 g, estimate)
            + a 15-inch-class folding carbon blade of 11 g (DESIGN 4.2: 9-13 g), root-heavy:

@@ -26,11 +26,11 @@
         <joint name="rotor1_spin" class="rotor_spin" axis="0 0 1"/>
         <geom name="rotor1_hub_geom" class="rotor_hub"/>
         <body name="rotor1_blade1" pos="0.018 0 0">
-          <joint name="rotor1_blade1_hinge" class="blade_hinge"/>
+          <joint name="rotor1_blade1_hinge" class="blade1_hinge"/>
           <geom class="blade_grip"/><geom class="blade_root"/><geom class="blade_tip"/>
         </body>
         <body name="rotor1_blade2" pos="-0.018 0 0" quat="0 0 0 1">
-          <joint name="rotor1_blade2_hinge" class="blade_hinge"/>
+          <joint name="rotor1_blade2_hinge" class="blade2_hinge"/>
           <geom class="blade_grip"/><geom class="blade_root"/><geom class="blade_tip"/>
         </body>
       </body>
