@@ -1,5 +1,25 @@
+// hongsim: MuJoCo testbed for the swashplateless-elevon actuation of the Hong He VTOL.
 #include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+
+#include "cli/commands.h"
+#include "sim/mujoco_errors.h"
+
 int main(int argc, char** argv) {
-  CLI::App app{"hongsim"};
-  CLI11_PARSE(app, argc, argv);
+  CLI::App app{"hongsim - MuJoCo testbed for swashplateless-elevon actuation (Hong He tail-sitter)"};
+  app.require_subcommand(1);
+  hongsim::cli::add_stand_command(app);
+  hongsim::cli::add_bench_command(app);
+  try {
+    hongsim::install_mujoco_handlers();
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hongsim: %s\n", e.what());
+    return 1;
+  }
+  return 0;
 }

@@ -1,0 +1,79 @@
+#pragma once
+// The virtual swashplateless test stand: one rotor on a 6-axis load cell (test_stand.xml),
+// driven by the paper's cyclic throttle law from the AS5600 encoder at the 1 kHz mixer
+// rate, measured as the authors calibrated their mixer: the load-cell wrench averaged over
+// whole revolutions once the rotor has settled.
+#include <optional>
+
+#include "fsw/rate_timer.h"
+#include "fsw/rotor_angle_estimator.h"
+#include "physics/rotor_geometry.h"
+#include "sensors/encoder.h"
+#include "sim/environment.h"
+#include "sim/simulation.h"
+
+namespace hongsim {
+
+struct StandPoint {
+  double throttle = 0.5;     // C
+  double amplitude = 0.0;    // A
+  double phase_deg = 0.0;    // phi, commanded moment direction
+  double gamma0_deg = 0.0;   // lag compensation applied by the law
+  double v_axial_m_s = 0.0;  // axial inflow from the thrust side (wind tunnel / climb)
+};
+
+struct StandOptions {
+  double settle_s = 0.3;     // after a change of A or phi, from the warm state
+  double spin_up_s = 0.6;    // from rest to steady speed at a new C or inflow
+  int revolutions = 20;      // averaging window, whole revolutions
+  bool use_encoder = true;   // false: the law sees the true rotor angle (sensor-free study)
+  double mixer_rate_hz = 1000;
+};
+
+struct StandMeasurement {
+  double thrust_n;               // along the shaft, from the load cell
+  double moment_R_n_m[2];        // in-plane moment of the rotor about its hub, rotor frame
+  double moment_n_m;             // |moment_R|
+  double thrust_azimuth_deg;     // where the disc carries more thrust: moment direction - 90 deg
+  double shaft_torque_n_m;       // reaction torque about the thrust axis
+  double speed_rad_s;            // mean rotor speed
+  double motor_current_a;        // mean
+  double battery_current_a;      // mean
+  double hinge_peak_deg;         // largest |hinge angle| seen in the window
+  double hinge_swing_deg;        // half the peak-to-peak hinge angle of blade 1
+};
+
+class StandRig {
+ public:
+  explicit StandRig(ModelPtr model, StandOptions options = {});
+
+  StandMeasurement measure(const StandPoint& p);
+  Simulation& simulation() { return sim_; }
+  const StandOptions& options() const { return options_; }
+  const RotorRef& rotor() const { return rotor_; }
+
+ private:
+  struct WarmState {
+    double throttle, v_axial;
+    DataPtr data;
+    Encoder encoder;
+    RotorAngleEstimator estimator;
+    RateTimer mixer_timer;
+  };
+  void warm_up(double throttle, double v_axial);
+  void step(const StandPoint& p);
+  double rotor_angle() const;  // true angle of blade 1 about the thrust axis
+
+  StandOptions options_;
+  Simulation sim_;
+  RotorRef rotor_;
+  UniformWind wind_;
+  Encoder encoder_;
+  RotorAngleEstimator estimator_;
+  RateTimer mixer_timer_;
+  std::optional<WarmState> warm_;
+  int force_adr_, torque_adr_, site_;
+  double tare_force_[3], tare_torque_[3];
+};
+
+}  // namespace hongsim

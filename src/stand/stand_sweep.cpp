@@ -1,0 +1,287 @@
+#include "stand/stand_sweep.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "physics/rotor_geometry.h"
+#include "sim/params.h"
+#include "sim/progress.h"
+#include "stand/parallel_jobs.h"
+
+namespace hongsim {
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+
+double wrap_deg(double a) { return std::remainder(a, 360.0); }
+
+ModelPtr stand_model(const StandSweepOptions& o, double dt = 0) {
+  ModelPtr m = load_model(o.model.empty() ? bundled_model("test_stand.xml") : o.model);
+  if (dt > 0) m->opt.timestep = dt;
+  return m;
+}
+
+std::vector<PhasePoint> phase_points(StandRig& rig, double throttle, double amplitude,
+                                     int n, double v_axial, Progress& progress) {
+  std::vector<PhasePoint> out;
+  for (int i = 0; i < n; ++i) {
+    const double phi = 360.0 * i / n;
+    out.push_back({phi, rig.measure({throttle, amplitude, phi, 0, v_axial})});
+    progress.advance();
+  }
+  return out;
+}
+
+LinearFit fit_amplitudes(const std::vector<AmplitudePoint>& pts, double max_a) {
+  std::vector<double> x, y;
+  for (const auto& p : pts)
+    if (p.amplitude <= max_a + 1e-12) { x.push_back(p.amplitude); y.push_back(p.m.moment_n_m); }
+  return fit_through_origin(x, y);
+}
+
+}  // namespace
+
+LinearFit fit_through_origin(const std::vector<double>& x, const std::vector<double>& y) {
+  double sxy = 0, sxx = 0, mean = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) { sxy += x[i] * y[i]; sxx += x[i] * x[i]; mean += y[i]; }
+  mean /= static_cast<double>(y.size());
+  const double k = sxx > 0 ? sxy / sxx : 0;
+  double ss_res = 0, ss_tot = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    ss_res += (y[i] - k * x[i]) * (y[i] - k * x[i]);
+    ss_tot += (y[i] - mean) * (y[i] - mean);
+  }
+  return {k, ss_tot > 0 ? 1 - ss_res / ss_tot : 1.0};
+}
+
+PhaseFit fit_phase(const std::vector<PhasePoint>& points, double spin_sign) {
+  double c = 0, s = 0;
+  for (const auto& p : points) {
+    const double delay = spin_sign * (p.m.thrust_azimuth_deg - p.phase_deg) * kDeg;
+    c += std::cos(delay);
+    s += std::sin(delay);
+  }
+  const double gamma0 = std::atan2(s, c) / kDeg;
+  double sq = 0;
+  for (const auto& p : points) {
+    const double e = wrap_deg(spin_sign * (p.m.thrust_azimuth_deg - p.phase_deg) - gamma0);
+    sq += e * e;
+  }
+  return {gamma0, std::sqrt(sq / static_cast<double>(points.size()))};
+}
+
+const StandMeasurement& ThrottleResult::at_amplitude(double a) const {
+  for (const auto& p : amplitude_sweep)
+    if (std::fabs(p.amplitude - a) < 1e-9) return p.m;
+  throw std::runtime_error("stand: amplitude " + std::to_string(a) + " was not swept");
+}
+
+double find_throttle_for_thrust(StandRig& rig, double thrust_n) {
+  double c = 0.55 * std::sqrt(thrust_n / 11.0);
+  for (int it = 0; it < 8; ++it) {
+    const StandMeasurement m = rig.measure({c, 0, 0, 0, 0});
+    if (std::fabs(m.thrust_n - thrust_n) < 1e-3 * thrust_n) break;
+    c = std::clamp(c * std::sqrt(thrust_n / std::max(m.thrust_n, 0.1)), 0.05, 1.0);
+  }
+  return c;
+}
+
+void lock_blade_hinges(mjModel* m) {
+  for (const RotorRef& r : find_rotors(m))
+    for (const BladeRef& b : r.blades) {
+      const int j = m->dof_jntid[b.hinge_dof];
+      m->jnt_limited[j] = 1;
+      m->jnt_range[2 * j] = m->jnt_range[2 * j + 1] = 0;
+    }
+}
+
+void set_hinge_skew(mjModel* m, double skew_deg) {
+  const double s = std::sin(skew_deg * kDeg), c = std::cos(skew_deg * kDeg);
+  for (const RotorRef& r : find_rotors(m))
+    for (int k = 0; k < 2; ++k) {
+      double* axis = m->jnt_axis + 3 * m->dof_jntid[r.blades[k].hinge_dof];
+      axis[0] = s;
+      axis[1] = 0;
+      axis[2] = k == 0 ? -c : c;
+    }
+  DataPtr d(mj_makeData(m));
+  mj_setConst(m, d.get());
+}
+
+namespace {
+
+struct RingDown { double per_rev, damping_ratio; };
+
+// Excites the lead-lag motion with a 0.5 ms pulse on `dof` and measures the ring-down of
+// blade 1's hinge angle: frequency from zero crossings, damping from the peak decay.
+RingDown ring_down(Simulation& sim, const RotorRef& rotor, int dof, double pulse_n_m) {
+  mjData* d = sim.data();
+  const double dt = sim.model()->opt.timestep;
+  std::vector<double> hinge, t;
+  for (int k = 0, n = static_cast<int>(0.3 / dt); k < n; ++k) {
+    sim.step1();
+    sim.apply_effects();
+    d->qfrc_applied[dof] = k < 5 ? pulse_n_m : 0.0;
+    sim.step2();
+    hinge.push_back(d->qpos[rotor.blades[0].hinge_qpos]);
+    t.push_back(d->time);
+  }
+  d->qfrc_applied[dof] = 0;
+  double mean = 0;
+  for (std::size_t k = hinge.size() / 2; k < hinge.size(); ++k) mean += hinge[k];
+  mean /= static_cast<double>(hinge.size() - hinge.size() / 2);
+  std::vector<double> crossings, peaks;
+  double peak = 0;
+  for (std::size_t k = 20; k < hinge.size(); ++k) {
+    const double a = hinge[k - 1] - mean, b = hinge[k] - mean;
+    peak = std::max(peak, std::fabs(b));
+    if (a * b < 0) {
+      crossings.push_back(t[k - 1] + (t[k] - t[k - 1]) * a / (a - b));
+      peaks.push_back(peak);
+      peak = 0;
+    }
+  }
+  if (crossings.size() < 4) return {0.0, 0.0};
+  const double f = (crossings.size() - 1) / 2.0 / (crossings.back() - crossings.front());
+  double zeta = 0;
+  if (peaks.size() > 6 && peaks[1] > 0 && peaks[5] > 0) {
+    const double delta = std::log(peaks[1] / peaks[5]) / 2.0;  // 4 half cycles = 2 cycles
+    zeta = delta / std::sqrt(4 * M_PI * M_PI + delta * delta);
+  }
+  const double rev_hz = std::fabs(d->qvel[rotor.spin_dof]) / (2 * M_PI);
+  return {f / rev_hz, zeta};
+}
+
+}  // namespace
+
+LagMode measure_lag_mode(const std::filesystem::path& model, double throttle) {
+  // Coupled: the free hub on its motor, excited through the hub as a torque ripple would.
+  Simulation free_hub(load_model(model), "lag mode");
+  const RotorRef rotor = find_rotors(free_hub.model()).at(0);
+  free_hub.set_throttle(0, throttle);
+  for (int k = 0, n = static_cast<int>(0.6 / free_hub.model()->opt.timestep); k < n; ++k) free_hub.step();
+  const RingDown coupled = ring_down(free_hub, rotor, rotor.spin_dof, 2.0);
+
+  // Isolated: the same steady state with a hub so heavy its speed cannot change.
+  ModelPtr held_model = load_model(model);
+  held_model->dof_armature[rotor.spin_dof] = 1e3;
+  Simulation held(std::move(held_model), "lag mode (hub held)");
+  const mjModel* m = held.model();
+  mju_copy(held.data()->qpos, free_hub.data()->qpos, m->nq);
+  mju_copy(held.data()->qvel, free_hub.data()->qvel, m->nv);
+  mju_copy(held.data()->userdata, free_hub.data()->userdata, m->nuserdata);
+  for (int k = 0; k < 1000; ++k) held.step();
+  const RingDown isolated = ring_down(held, rotor, rotor.blades[0].hinge_dof, 0.5);
+  return {coupled.per_rev, isolated.per_rev, coupled.damping_ratio};
+}
+
+StandSweepResult run_stand_sweep(const StandSweepOptions& o) {
+  StandSweepResult r{};
+  const std::filesystem::path model_path = o.model.empty() ? bundled_model("test_stand.xml") : o.model;
+  {
+    ModelPtr m = stand_model(o);
+    r.dt = m->opt.timestep;
+    r.spin_sign = find_rotors(m.get()).at(0).spin_sign;
+  }
+  const int n_fractions = static_cast<int>(o.thrust_fractions.size());
+  const int per_throttle = static_cast<int>(o.amplitudes.size()) + o.n_phases +
+                           static_cast<int>(o.inflows_m_s.size() - 1) *
+                               (static_cast<int>(o.inflow_amplitudes.size()) + o.inflow_phases);
+  const int total = n_fractions * (4 + per_throttle) +
+                    static_cast<int>(o.convergence_dts.size()) * 6 + 5;
+  Progress progress("hongsim stand", total, o.quiet);
+
+  // 1. Nominal throttles for each thrust level.
+  r.throttles.resize(n_fractions);
+  run_parallel(n_fractions, o.threads, [&](int i) {
+    StandRig rig(stand_model(o), o.rig);
+    r.throttles[i].thrust_fraction = o.thrust_fractions[i];
+    r.throttles[i].throttle = find_throttle_for_thrust(rig, o.thrust_fractions[i] * o.hover_thrust_n);
+    progress.advance(4);
+  });
+  double hover_throttle = 0;
+  for (const auto& t : r.throttles)
+    if (std::fabs(t.thrust_fraction - 1.0) < 1e-9) hover_throttle = t.throttle;
+  if (hover_throttle == 0) throw std::runtime_error("stand: thrust_fractions must include 1.0 (hover)");
+  r.hover_throttle = hover_throttle;
+
+  // 2. Sweeps, one job per (throttle, inflow), plus the studies.
+  const int n_inflow = static_cast<int>(o.inflows_m_s.size());
+  const int n_sweep_jobs = n_fractions * n_inflow;
+  const int n_dt = static_cast<int>(o.convergence_dts.size());
+  r.convergence.resize(n_dt);
+  for (auto& t : r.throttles) t.inflow.resize(n_inflow);
+  run_parallel(n_sweep_jobs + n_dt + 3, o.threads, [&](int job) {
+    if (job < n_sweep_jobs) {
+      ThrottleResult& tr = r.throttles[job / n_inflow];
+      const double v = o.inflows_m_s[job % n_inflow];
+      StandRig rig(stand_model(o), o.rig);
+      if (v == 0) {
+        for (double a : o.amplitudes) {
+          tr.amplitude_sweep.push_back({a, rig.measure({tr.throttle, a, 0, 0, 0})});
+          progress.advance();
+        }
+        tr.phase_sweep = phase_points(rig, tr.throttle, o.phase_amplitude, o.n_phases, 0, progress);
+        tr.k_a = fit_amplitudes(tr.amplitude_sweep, o.linear_max_amplitude);
+        tr.phase = fit_phase(tr.phase_sweep, r.spin_sign);
+        const StandMeasurement& still = tr.at_amplitude(0);
+        tr.inflow[job % n_inflow] = {0, tr.k_a.slope, tr.phase.gamma0_deg, still.thrust_n, still.speed_rad_s};
+      } else {
+        std::vector<AmplitudePoint> amps;
+        for (double a : o.inflow_amplitudes) {
+          amps.push_back({a, rig.measure({tr.throttle, a, 0, 0, v})});
+          progress.advance();
+        }
+        const auto phases = phase_points(rig, tr.throttle, o.phase_amplitude, o.inflow_phases, v, progress);
+        const StandMeasurement still = rig.measure({tr.throttle, 0, 0, 0, v});
+        tr.inflow[job % n_inflow] = {v, fit_amplitudes(amps, 1.0).slope,
+                                     fit_phase(phases, r.spin_sign).gamma0_deg, still.thrust_n,
+                                     still.speed_rad_s};
+      }
+    } else if (job < n_sweep_jobs + n_dt) {
+      const double dt = o.convergence_dts[job - n_sweep_jobs];
+      StandRig rig(stand_model(o, dt), o.rig);
+      std::vector<AmplitudePoint> amps;
+      for (double a : {0.05, 0.10}) {
+        amps.push_back({a, rig.measure({hover_throttle, a, 0, 0, 0})});
+        progress.advance();
+      }
+      const auto phases = phase_points(rig, hover_throttle, o.phase_amplitude, 4, 0, progress);
+      r.convergence[job - n_sweep_jobs] = {dt, fit_amplitudes(amps, 1.0).slope,
+                                           fit_phase(phases, r.spin_sign).gamma0_deg};
+    } else if (job == n_sweep_jobs + n_dt) {
+      r.lag = measure_lag_mode(model_path, hover_throttle);
+      StandRig rig(stand_model(o), o.rig);
+      r.hover = rig.measure({hover_throttle, 0, 0, 0, 0});
+      r.full_throttle = rig.measure({1.0, 0, 0, 0, 0});
+      progress.advance(3);
+    } else if (job == n_sweep_jobs + n_dt + 1) {
+      ModelPtr m = stand_model(o);
+      lock_blade_hinges(m.get());
+      StandRig rig(std::move(m), o.rig);
+      r.locked_hinges = rig.measure({hover_throttle, 0.1, 0, 0, 0});
+      progress.advance();
+    } else {
+      ModelPtr m = stand_model(o);
+      set_hinge_skew(m.get(), 0);
+      StandRig rig(std::move(m), o.rig);
+      r.zero_skew = rig.measure({hover_throttle, 0.1, 0, 0, 0});
+      progress.advance();
+    }
+  });
+
+  // 3. The converged dt: the largest whose result is within 2 % / 2 deg of the half-dt one.
+  r.converged_dt = 0;
+  for (const auto& c : r.convergence) {
+    for (const auto& half : r.convergence) {
+      if (std::fabs(half.dt - c.dt / 2) > 1e-12) continue;
+      const bool ok = std::fabs(c.k_a - half.k_a) <= 0.02 * std::fabs(half.k_a) &&
+                      std::fabs(wrap_deg(c.gamma0_deg - half.gamma0_deg)) <= 2.0;
+      if (ok && c.dt > r.converged_dt) r.converged_dt = c.dt;
+    }
+  }
+  return r;
+}
+
+}  // namespace hongsim

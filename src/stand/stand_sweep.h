@@ -1,0 +1,91 @@
+#pragma once
+// `hongsim stand`: the test-stand campaign the paper's authors ran to calibrate their mixer,
+// on the virtual stand. Sweeps amplitude A, commanded phase phi, nominal throttle C and
+// axial inflow; fits K_a and gamma0; measures the lead-lag mode; runs the dt convergence
+// study. The results carry everything the hinge-dynamics validation report needs.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "stand/stand_rig.h"
+
+namespace hongsim {
+
+struct StandSweepOptions {
+  std::filesystem::path model = "";  // empty: the bundled test_stand.xml
+  double hover_thrust_n = 11.0;      // per rotor: 2.25 kg * g / 2 (paper)
+  std::vector<double> thrust_fractions{0.4, 0.7, 1.0, 1.25, 1.5};
+  std::vector<double> amplitudes{0, 0.02, 0.04, 0.06, 0.08, 0.10, 0.125, 0.15, 0.2, 0.25, 0.3};
+  double linear_max_amplitude = 0.10;  // PULSAR caps A at 0.1: the mixer's working range
+  double phase_amplitude = 0.05;       // A of the phase sweep
+  int n_phases = 12;
+  std::vector<double> inflows_m_s{0, 3, 6, 9};
+  std::vector<double> inflow_amplitudes{0.05, 0.10};
+  int inflow_phases = 4;
+  std::vector<double> convergence_dts{4e-4, 2e-4, 1e-4, 5e-5, 2.5e-5};
+  StandOptions rig;
+  int threads = 2;
+  bool quiet = false;
+};
+
+struct AmplitudePoint { double amplitude; StandMeasurement m; };
+struct PhasePoint { double phase_deg; StandMeasurement m; };
+
+struct LinearFit { double slope, r2; };
+// Least squares through the origin, r2 about the mean of y.
+LinearFit fit_through_origin(const std::vector<double>& x, const std::vector<double>& y);
+
+// gamma0 (deg) = spin-signed circular mean of (thrust azimuth - phi); residual RMS after it.
+struct PhaseFit { double gamma0_deg, rms_deg; };
+PhaseFit fit_phase(const std::vector<PhasePoint>& points, double spin_sign);
+
+struct InflowResult { double v_axial, k_a, gamma0_deg, thrust_n, speed_rad_s; };
+
+struct ThrottleResult {
+  double thrust_fraction, throttle;
+  std::vector<AmplitudePoint> amplitude_sweep;  // at phi = 0
+  std::vector<PhasePoint> phase_sweep;          // at phase_amplitude
+  LinearFit k_a;
+  PhaseFit phase;
+  std::vector<InflowResult> inflow;
+  const StandMeasurement& at_amplitude(double a) const;
+};
+
+struct LagMode {
+  double coupled_per_rev;    // free hub on its motor: the mode a torque modulation excites
+  double isolated_per_rev;   // hub speed held: centrifugal lag stiffness alone
+  double coupled_damping_ratio;
+};
+
+struct ConvergencePoint { double dt, k_a, gamma0_deg; };
+
+struct StandSweepResult {
+  double dt;
+  double spin_sign;
+  StandMeasurement hover;
+  double hover_throttle;
+  LagMode lag;
+  StandMeasurement full_throttle;
+  std::vector<ThrottleResult> throttles;
+  std::vector<ConvergencePoint> convergence;
+  double converged_dt;
+  StandMeasurement locked_hinges;  // at hover, A = 0.1: the cyclic moment must vanish
+  StandMeasurement zero_skew;
+};
+
+StandSweepResult run_stand_sweep(const StandSweepOptions& options);
+
+// Throttle giving `thrust_n` at A = 0, still air (secant on T ~ C^2).
+double find_throttle_for_thrust(StandRig& rig, double thrust_n);
+
+// Lead-lag natural frequency per revolution at `throttle` (ring-down after a hub impulse).
+LagMode measure_lag_mode(const std::filesystem::path& model, double throttle);
+
+// The stand.json document (schema in the issue / docs/stand.md).
+nlohmann::json stand_json(const StandSweepResult& r);
+
+// Model variants used by the honest-emergence checks.
+void lock_blade_hinges(mjModel* m);
+void set_hinge_skew(mjModel* m, double skew_deg);
+
+}  // namespace hongsim
