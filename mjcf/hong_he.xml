@@ -28,6 +28,7 @@
   <include file="environment.xml"/>
   <include file="rotor.xml"/>
   <include file="powertrain.xml"/>
+  <include file="avionics.xml"/>
   <include file="scene_lab.xml"/>
   <include file="pedestal.xml"/>
 

@@ -3,6 +3,7 @@
 #include "physics/blade_element_rotor.h"
 #include "physics/powertrain.h"
 #include "physics/rotor_geometry.h"
+#include "physics/servo_effect.h"
 #include "sim/mujoco_errors.h"
 
 namespace hongsim {
@@ -19,6 +20,13 @@ Simulation::Simulation(ModelPtr model, std::string name)
     auto aero = std::make_unique<BladeElementRotor>(m, layout_);
     rotor_aero_ = aero.get();
     effects_.push_back(std::move(aero));
+  }
+  n_elevons_ = static_cast<int>(find_elevons(m).size());
+  servo_slot_ = layout_.reserve("input.servo", n_elevons_);
+  if (n_elevons_ > 0) {
+    auto servos = std::make_unique<ServoEffect>(m, layout_, servo_slot_);
+    servos_ = servos.get();
+    effects_.push_back(std::move(servos));
   }
   layout_.check_fits(m);
   data_.reset(mj_makeData(m));

@@ -19,6 +19,7 @@ namespace hongsim {
 
 class BladeElementRotor;
 class Powertrain;
+class ServoEffect;
 
 class Simulation {
  public:
@@ -46,9 +47,14 @@ class Simulation {
   int n_rotors() const { return n_rotors_; }
   void set_throttle(int rotor, double u) { data_->userdata[throttle_slot_ + rotor] = u; }
   double throttle(int rotor) const { return data_->userdata[throttle_slot_ + rotor]; }
+  int n_elevons() const { return n_elevons_; }
+  // Elevon command: hinge angle in radians, taken by the servo at its next PWM frame.
+  void set_servo(int elevon, double angle_rad) { data_->userdata[servo_slot_ + elevon] = angle_rad; }
+  double servo_command(int elevon) const { return data_->userdata[servo_slot_ + elevon]; }
 
   const BladeElementRotor& rotor_aero() const { return *rotor_aero_; }
   const Powertrain& powertrain() const { return *powertrain_; }
+  const ServoEffect* servos() const { return servos_; }  // null on models without elevons
   const StateLayout& layout() const { return layout_; }
 
  private:
@@ -59,10 +65,13 @@ class Simulation {
   std::vector<std::unique_ptr<Effect>> effects_;
   const BladeElementRotor* rotor_aero_ = nullptr;
   const Powertrain* powertrain_ = nullptr;
+  const ServoEffect* servos_ = nullptr;
   UniformWind still_air_;
   StepContext ctx_{&still_air_};
   int n_rotors_ = 0;
   int throttle_slot_ = 0;
+  int n_elevons_ = 0;
+  int servo_slot_ = 0;
   bool effects_on_ = true;
 };
 
