@@ -3,8 +3,16 @@ include(GoogleTest)
 file(GLOB HONGSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(hongsim_tests ${HONGSIM_TEST_SOURCES})
 target_link_libraries(hongsim_tests PRIVATE hongsim_core GTest::gtest)
-# Tests whose name contains "Long" are experiment-length runs: label them so CI can skip them.
+target_include_directories(hongsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Two labels: "fast" runs in CI on every submission; tests whose name contains "Long"
+# (experiment-length runs, the full paper suite) carry the label "long".
 gtest_discover_tests(hongsim_tests
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  TEST_FILTER "-*Long*"
   DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS fast)
+gtest_discover_tests(hongsim_tests
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  TEST_FILTER "*Long*"
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS long)

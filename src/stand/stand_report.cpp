@@ -166,9 +166,15 @@ void write_stand_outputs(const StandSweepResult& r, const StandSweepOptions& o,
   md << "## The mixer's assumptions, tested\n\n"
      << "| assumption (paper eq. 2) | verdict | numbers |\n|---|---|---|\n";
   auto verdict = [](bool holds) { return holds ? "**holds**" : "**breaks**"; };
+  std::string below;  // throttles where the working range is not linear
+  for (const auto& t : r.throttles)
+    if (t.k_a.r2 < 0.98) below += (below.empty() ? "" : ", ") + fmt(100 * t.thrust_fraction, 0) + " %";
   md << "| moment linear in A over the working range A <= " << fmt(o.linear_max_amplitude, 2) << " | "
-     << verdict(r2.first >= 0.98) << " | R^2 " << fmt(r2.first, 4) << "-" << fmt(r2.second, 4)
-     << " over the throttles; at hover |M| leaves the line by 10 % at A = "
+     << verdict(r2.first >= 0.98) << " | R^2 at hover " << fmt(hover.k_a.r2, 4) << ", over the throttles "
+     << fmt(r2.first, 4) << "-" << fmt(r2.second, 4)
+     << (below.empty() ? std::string() : "; not linear at " + below + " of hover thrust, where the centrifugal "
+                                          "hinge stiffness (~ speed^2) is lower and the stops are reached at smaller A")
+     << "; at hover |M| leaves the line by 10 % at A = "
      << fmt(hs.linear_limit_amplitude, 3) << " and the hinges reach their stops at A ~ "
      << [&] {
           for (const auto& p : hover.amplitude_sweep)
@@ -204,14 +210,14 @@ void write_stand_outputs(const StandSweepResult& r, const StandSweepOptions& o,
      << " deg |\n\n";
 
   md << "## Per throttle\n\n| C | thrust (N) | speed (rad/s) | K_a (N m) | R^2 | gamma0 (deg) | dir. RMS (deg) | "
-        "T change A=0.2 | droop A=0.2 | roll+yaw coupling |\n|---|---|---|---|---|---|---|---|---|---|\n";
+        "T change A=0.2 | droop A=0.2 | roll+yaw coupling | A at -10 % from linear |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& t : r.throttles) {
     const ThrottleSummary s = summarize(t, r.spin_sign);
     md << "| " << fmt(t.throttle) << " | " << fmt(t.at_amplitude(0).thrust_n, 2) << " | "
        << fmt(t.at_amplitude(0).speed_rad_s, 1) << " | " << fmt(t.k_a.slope, 2) << " | " << fmt(t.k_a.r2, 4)
        << " | " << fmt(t.phase.gamma0_deg, 1) << " | " << fmt(t.phase.rms_deg, 2) << " | "
        << fmt(100 * s.thrust_change_at_a02, 1) << " % | " << fmt(100 * s.speed_droop_at_a02, 1) << " % | "
-       << fmt(s.roll_yaw_coupling, 3) << " |\n";
+       << fmt(s.roll_yaw_coupling, 3) << " | " << fmt(s.linear_limit_amplitude, 3) << " |\n";
   }
   md << "\n## Axial inflow\n\n| C | v (m/s) | K_a (N m) | gamma0 (deg) | thrust (N) |\n|---|---|---|---|---|\n";
   for (const auto& t : r.throttles)
