@@ -1,0 +1,271 @@
+#include "sim/scenario.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "sim/model.h"
+
+namespace hongsim {
+namespace {
+
+// Reads one YAML mapping, remembering which keys were used so the rest can be rejected.
+class MapReader {
+ public:
+  MapReader(const YAML::Node& node, std::string file, std::string where)
+      : node_(node), file_(std::move(file)), where_(std::move(where)) {
+    if (!node_.IsMap()) fail(node_, where_.empty() ? "expected a mapping" : "'" + where_ + "' must be a mapping");
+  }
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& msg) const {
+    std::ostringstream os;
+    os << file_;
+    if (at.Mark().line >= 0) os << ":" << at.Mark().line + 1;
+    os << ": " << msg;
+    throw std::runtime_error(os.str());
+  }
+
+  std::string key_path(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
+  bool has(const std::string& key) { known_.insert(key); return static_cast<bool>(node_[key]); }
+  YAML::Node get(const std::string& key) { known_.insert(key); return node_[key]; }
+
+  double number(const std::string& key, double fallback, double lo = -1e300, double hi = 1e300) {
+    if (!has(key)) return fallback;
+    const YAML::Node n = node_[key];
+    double v;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(n, "key '" + key_path(key) + "': expected a number, got '" + (n.IsScalar() ? n.Scalar() : "a collection") + "'");
+    }
+    if (!std::isfinite(v) || v < lo || v > hi) {
+      std::ostringstream os;
+      os << "key '" << key_path(key) << "' = " << v << " is out of range [" << lo << ", " << hi << "]";
+      fail(n, os.str());
+    }
+    return v;
+  }
+
+  std::string text(const std::string& key, const std::string& fallback, const std::set<std::string>& allowed = {}) {
+    if (!has(key)) return fallback;
+    const YAML::Node n = node_[key];
+    if (!n.IsScalar()) fail(n, "key '" + key_path(key) + "': expected a string");
+    const std::string v = n.Scalar();
+    if (!allowed.empty() && !allowed.count(v)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail(n, "key '" + key_path(key) + "' = '" + v + "': expected one of " + list);
+    }
+    return v;
+  }
+
+  bool flag(const std::string& key, bool fallback) {
+    if (!has(key)) return fallback;
+    try {
+      return node_[key].as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(node_[key], "key '" + key_path(key) + "': expected true or false");
+    }
+  }
+
+  std::array<double, 3> vec3(const std::string& key, std::array<double, 3> fallback) {
+    if (!has(key)) return fallback;
+    const YAML::Node n = node_[key];
+    if (!n.IsSequence() || n.size() != 3) fail(n, "key '" + key_path(key) + "': expected [x, y, z]");
+    std::array<double, 3> v;
+    for (int i = 0; i < 3; ++i) {
+      try {
+        v[i] = n[i].as<double>();
+      } catch (const YAML::Exception&) {
+        fail(n[i], "key '" + key_path(key) + "': expected numbers");
+      }
+    }
+    return v;
+  }
+
+  // Rejects keys nobody asked for.
+  void finish() const {
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!known_.count(k)) {
+        std::string list;
+        for (const auto& a : known_) list += (list.empty() ? "" : ", ") + a;
+        fail(kv.first, "unknown key '" + key_path(k) + "' (known here: " + list + ")");
+      }
+    }
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  YAML::Node node_;
+  std::string file_, where_;
+  std::set<std::string> known_;
+};
+
+std::map<std::string, double> number_map(MapReader& parent, const std::string& key) {
+  std::map<std::string, double> out;
+  if (!parent.has(key)) return out;
+  MapReader r(parent.get(key), parent.file(), parent.key_path(key));
+  for (const auto& kv : parent.get(key)) {
+    const std::string k = kv.first.as<std::string>();
+    out[k] = r.number(k, 0);
+  }
+  r.finish();
+  return out;
+}
+
+std::filesystem::path resolve(const std::filesystem::path& scenario_dir, const std::string& p) {
+  const std::filesystem::path candidate = scenario_dir / p;
+  if (std::filesystem::path(p).is_absolute() || std::filesystem::exists(candidate)) return candidate;
+  return bundled_model(p);
+}
+
+void apply_override(YAML::Node& root, const std::string& assignment, const std::string& file) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw std::runtime_error("--set '" + assignment + "': expected KEY=VALUE");
+  const std::string key = assignment.substr(0, eq);
+  YAML::Node value = YAML::Load(assignment.substr(eq + 1));
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  // Walk down with fresh handles: yaml-cpp node assignment would rebind, not replace.
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next = chain.back()[parts[i]];
+    if (next && !next.IsMap())
+      throw std::runtime_error(file + ": --set " + key + ": '" + parts[i] + "' is not a mapping");
+    chain.push_back(next);
+  }
+  chain.back()[parts.back()] = value;
+}
+
+Waypoint read_waypoint(const YAML::Node& n, const std::string& file, const std::string& where) {
+  MapReader r(n, file, where);
+  Waypoint w{r.number("t", 0, 0), r.vec3("position", {0, 0, 1}), r.number("yaw_deg", 0, -360, 360)};
+  r.finish();
+  return w;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::BadFile&) {
+    throw std::runtime_error(file.string() + ": cannot read scenario file");
+  } catch (const YAML::ParserException& e) {
+    throw std::runtime_error(file.string() + ":" + std::to_string(e.mark.line + 1) + ": YAML error: " + e.msg);
+  }
+  for (const auto& o : overrides) apply_override(root, o, file.string());
+
+  const std::string f = file.string();
+  const std::filesystem::path dir = file.parent_path();
+  MapReader r(root, f, "");
+  Scenario s;
+  s.file = file;
+  s.name = r.text("name", file.stem().string());
+  s.experiment = r.text("experiment", s.name);
+  s.model = resolve(dir, r.text("model", "hong_he.xml"));
+  if (!std::filesystem::exists(s.model)) r.fail(r.get("model"), "model file not found: " + s.model.string());
+  if (r.has("overlays")) {
+    for (const auto& n : r.get("overlays")) s.overlays.push_back(resolve(dir, n.as<std::string>()));
+  }
+  if (r.has("effects")) {
+    MapReader effects(r.get("effects"), f, "effects");
+    for (const auto& kv : r.get("effects")) {
+      const std::string name = kv.first.as<std::string>();
+      s.effects[name] = number_map(effects, name);
+    }
+    effects.finish();
+  }
+  s.actuation = r.text("actuation", "sea");
+  s.mixer = number_map(r, "mixer");
+  s.control = number_map(r, "control");
+  s.control_mode = r.text("control_mode", "position", {"position", "attitude"});
+  s.duration_s = r.number("duration", 10, 0.01, 3600);
+  s.log_rate_hz = r.number("log_rate_hz", 200, 1, 1000);
+  s.seed = static_cast<std::uint64_t>(r.number("seed", 1, 0, 1e15));
+
+  if (r.has("start")) {
+    MapReader st(r.get("start"), f, "start");
+    s.start = st.text("on", "ground", {"ground", "pedestal", "air"});
+    s.start_position_W = st.vec3("position", {0, 0, 0});
+    s.start_yaw_deg = st.number("yaw_deg", 0, -360, 360);
+    st.finish();
+  }
+
+  if (r.has("trajectory")) {
+    MapReader t(r.get("trajectory"), f, "trajectory");
+    TrajectorySpec& tr = s.trajectory;
+    tr.type = t.text("type", "hold", {"hold", "steps", "figure8", "takeoff", "transition"});
+    if (t.has("waypoints")) {
+      int i = 0;
+      for (const auto& n : t.get("waypoints"))
+        tr.waypoints.push_back(read_waypoint(n, f, "trajectory.waypoints[" + std::to_string(i++) + "]"));
+    }
+    tr.center_W = t.vec3("center", tr.center_W);
+    tr.length = t.number("length", tr.length, 0, 100);
+    tr.width = t.number("width", tr.width, 0, 100);
+    tr.period = t.number("period", tr.period, 0.5, 600);
+    tr.ramp_period = t.number("ramp_period", tr.ramp_period, 0.5, 600);
+    tr.start_s = t.number("start", tr.start_s, 0, 3600);
+    tr.cycles = static_cast<int>(t.number("cycles", tr.cycles, 1, 100));
+    tr.yaw_along_velocity = t.flag("yaw_along_velocity", tr.yaw_along_velocity);
+    tr.height = t.number("height", tr.height, 0, 100);
+    tr.climb_s = t.number("climb_time", tr.climb_s, 0.1, 600);
+    tr.throttle_end = t.number("throttle_end", tr.throttle_end, 0, 1);
+    tr.ramp_s = t.number("ramp_time", tr.ramp_s, 0.01, 600);
+    tr.pitch_deg = t.number("pitch_deg", tr.pitch_deg, -90, 90);
+    tr.pitch_rate_deg_s = t.number("pitch_rate_deg_s", tr.pitch_rate_deg_s, 1, 1000);
+    t.finish();
+    if ((tr.type == "hold" || tr.type == "steps") && tr.waypoints.empty())
+      t.fail(r.get("trajectory"), "trajectory '" + tr.type + "' needs waypoints");
+  }
+
+  if (r.has("fans")) {
+    int i = 0;
+    for (const auto& n : r.get("fans")) {
+      MapReader fr(n, f, "fans[" + std::to_string(i++) + "]");
+      FanSpec fan;
+      fan.position_W = fr.vec3("position", fan.position_W);
+      fan.direction_W = fr.vec3("direction", fan.direction_W);
+      const double norm = std::hypot(fan.direction_W[0], fan.direction_W[1], fan.direction_W[2]);
+      if (norm < 1e-9) fr.fail(n, "fan direction must not be zero");
+      for (double& c : fan.direction_W) c /= norm;
+      fan.speed_at_1m = fr.number("speed_at_1m", fan.speed_at_1m, 0, 50);
+      fan.diameter = fr.number("diameter", fan.diameter, 0.05, 3);
+      fan.on_s = fr.number("on", 0, 0);
+      fan.off_s = fr.number("off", 1e9, 0);
+      fr.finish();
+      s.fans.push_back(fan);
+    }
+  }
+
+  if (r.has("metrics")) {
+    int i = 0;
+    for (const auto& n : r.get("metrics")) {
+      MapReader mr(n, f, "metrics[" + std::to_string(i++) + "]");
+      MetricSpec m;
+      m.id = mr.text("id", "");
+      if (m.id.empty()) mr.fail(n, "metric needs an id");
+      m.signal = mr.text("signal", "", {"pos_err_norm", "x_err", "y_err", "z_err", "roll_err", "pitch_err",
+                                        "yaw_err", "speed", "pitch", "roll", "yaw", "elevon_saturated",
+                                        "pos_x", "pos_y", "pos_z"});
+      m.stat = mr.text("stat", "", {"median_abs", "max_abs", "max", "min", "final", "mean", "rms"});
+      m.from_s = mr.number("from", 0, 0);
+      m.to_s = mr.number("to", 1e9, 0);
+      mr.finish();
+      s.metrics.push_back(m);
+    }
+  }
+  r.finish();
+  return s;
+}
+
+}  // namespace hongsim

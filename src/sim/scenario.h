@@ -1,0 +1,79 @@
+#pragma once
+// A scenario is data (DESIGN §3): which model and overlays, which actuation (mixer plugin),
+// controller parameters by PX4 name, initial state, setpoint schedule, disturbances,
+// duration, seed and the metrics to compute. Loaded from YAML; every unknown key, wrong
+// type or out-of-range value is an error naming the file, the line and the key.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace hongsim {
+
+struct FanSpec {
+  std::array<double, 3> position_W{0, 0, 1};   // jet exit centre, m
+  std::array<double, 3> direction_W{1, 0, 0};  // blowing direction (normalised on load)
+  double speed_at_1m = 4.5;                    // m/s on the axis, 1 m from the exit (paper)
+  double diameter = 0.4;                       // m, exit diameter
+  double on_s = 0, off_s = 1e9;                // switched on/off at these times
+};
+
+struct Waypoint {
+  double t;                           // s, the setpoint jumps here
+  std::array<double, 3> position_W;   // m
+  double yaw_deg;                     // paper yaw of the body (NED), deg
+};
+
+struct TrajectorySpec {
+  // hold | steps | figure8 | takeoff | transition
+  std::string type = "hold";
+  std::vector<Waypoint> waypoints;    // hold (one) and steps
+  // figure8: length along world x, width along y, centre, cycles, period, slow first/last cycles
+  std::array<double, 3> center_W{0, 0, 1};
+  double length = 2.0, width = 1.0, period = 5.0, ramp_period = 7.5, start_s = 2.0;
+  int cycles = 4;
+  bool yaw_along_velocity = false;
+  // takeoff: climb to height from the ground in climb_s (position mode), or a manual
+  // throttle ramp to throttle_end over ramp_s (attitude mode)
+  double height = 1.0, climb_s = 4.0, throttle_end = 0.7, ramp_s = 2.0;
+  // transition: pitch to pitch_deg starting at start_s at pitch_rate_deg_s, then fly on
+  double pitch_deg = -65, pitch_rate_deg_s = 30;
+};
+
+struct MetricSpec {
+  std::string id;        // e.g. "yaw_err_median_deg"
+  std::string signal;    // pos_err_norm, x_err, y_err, z_err, roll_err, pitch_err, yaw_err, speed, pitch, elevon_saturated
+  std::string stat;      // median_abs, max_abs, max, min, final, mean, rms
+  double from_s = 0, to_s = 1e9;
+};
+
+struct Scenario {
+  std::filesystem::path file;
+  std::string name, experiment;
+  std::filesystem::path model;                 // resolved path
+  std::vector<std::filesystem::path> overlays; // resolved paths
+  std::map<std::string, std::map<std::string, double>> effects;  // inline overlay
+  std::string actuation = "sea";               // mixer plugin name
+  std::map<std::string, double> mixer;         // plugin config overrides
+  std::map<std::string, double> control;       // PX4 parameter overrides
+  std::string control_mode = "position";       // position | attitude
+  std::string start = "ground";                // ground | pedestal | air
+  std::array<double, 3> start_position_W{0, 0, 0};  // x, y (z from the start surface or given for air)
+  double start_yaw_deg = 0;
+  double duration_s = 10;
+  double log_rate_hz = 200;
+  std::uint64_t seed = 1;
+  TrajectorySpec trajectory;
+  std::vector<FanSpec> fans;
+  std::vector<MetricSpec> metrics;
+};
+
+// Loads a scenario. `overrides` are KEY=VALUE strings (--set), KEY a dotted path into the
+// YAML document (e.g. control.MC_PITCHRATE_P=0.2, duration=5); they are applied before
+// validation. Relative model/overlay paths resolve against the scenario file's directory,
+// then the bundled mjcf/ folder.
+Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+
+}  // namespace hongsim
