@@ -92,6 +92,7 @@ TrajectorySetpoint Trajectory::at(double t) const {
       const double du = (t > 0 && t < spec_.climb_s) ? 6 * (t / spec_.climb_s) * (1 - t / spec_.climb_s) / spec_.climb_s : 0;
       sp.p_N = start_N_ + Eigen::Vector3d(0, 0, -spec_.height * u);
       sp.v_N = Eigen::Vector3d(0, 0, -spec_.height * du);
+      sp.thrust_limit_norm = smoothstep(t / spec_.ramp_s);
     }
   } else if (spec_.type == "transition") {
     sp.p_N = spec_.waypoints.empty() ? start_N_ : to_ned(spec_.waypoints.front().position_W);

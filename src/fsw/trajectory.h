@@ -5,6 +5,8 @@
 // pitch ramp with altitude hold.
 #include <Eigen/Dense>
 
+#include <cmath>
+
 #include "sim/scenario.h"
 
 namespace hongsim {
@@ -16,6 +18,9 @@ struct TrajectorySetpoint {
   double roll = 0, pitch = 0;     // rad, attitude setpoints (attitude mode / transition)
   double manual_throttle = 0;     // 0..1 of hover-normalised collective (attitude mode)
   bool altitude_hold = false;     // transition: thrust from the altitude loop, attitude set
+  // Position-mode take-off ramp (PX4 MPC_TKO_RAMP_T): collective thrust limit, normalised
+  // like MPC_THR_MAX; NaN = no limit.
+  double thrust_limit_norm = std::nan("");
 };
 
 class Trajectory {

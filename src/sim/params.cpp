@@ -11,6 +11,27 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// Geometry and polar of one lifting surface of wing_aero ("wing_aero.<surface>.*").
+void add_surface_params(std::vector<ParamSpec>& c, const std::string& surface, bool placed) {
+  const std::string p = "wing_aero." + surface + ".";
+  c.push_back({p + "span", 1, 0.01, 5, false, "m, span"});
+  c.push_back({p + "chord", 1, 0.005, 2, false, "m, chord"});
+  if (placed) {
+    c.push_back({p + "x", 1, -1, 1, false, "m, body x of the surface plane"});
+    c.push_back({p + "le_z", 1, -2, 2, false, "m, body z of the leading edge"});
+  }
+  c.push_back({p + "strips", 1, 1, 100, true, "spanwise strips"});
+  c.push_back({p + "aspect_ratio", 1, 0.5, 30, false, "for the finite-span lift slope and induced drag"});
+  c.push_back({p + "oswald", 1, 0.5, 1, false, "span efficiency e"});
+  c.push_back({p + "cl0", 1, -0.5, 1.0, false, "section lift coefficient at alpha 0"});
+  c.push_back({p + "cl_alpha", 1, 2.0, 7.0, false, "1/rad, section (2-D) lift slope"});
+  c.push_back({p + "alpha_stall_deg", 1, 5, 40, false, "deg, stall angle"});
+  c.push_back({p + "stall_width_deg", 1, 0.5, 15, false, "deg, blend width into flat plate"});
+  c.push_back({p + "cd0", 1, 0.002, 0.2, false, "profile drag at alpha 0"});
+  c.push_back({p + "cd2", 1, 0.0, 5.0, false, "1/rad^2, quadratic profile drag"});
+  c.push_back({p + "cd90", 1, 0.8, 2.2, false, "flat-plate normal-force coefficient"});
+}
+
 std::vector<ParamSpec> build_catalog() {
   auto sw = [](const std::string& effect) {
     return ParamSpec{effect + ".enabled", 1, 0, 1, true, "switch: 1 on, 0 off"};
@@ -68,6 +89,26 @@ std::vector<ParamSpec> build_catalog() {
       {"servo.deadband_deg", 1, 0.0, 5.0, false, "deg"},
       {"servo.max_deflection_deg", 1, 1, 60, false, "deg, +- mechanical limit"},
 
+      sw("wing_aero"),
+      {"wing_aero.flap_carryover", 1, 0, 1, false,
+       "alpha shift per rad of elevon deflection on the wing strips ahead of it"},
+      sw("propwash"),
+      {"propwash.contraction_model", 1, 1, 2, true,
+       "1 developing slipstream v_i(1+s/sqrt(R^2+s^2)), 2 fully contracted 2 v_i"},
+      {"propwash.edge_width_ratio", 1, 0, 1, false, "slipstream edge width at the disc, fraction of R"},
+      {"propwash.edge_growth", 1, 0, 0.5, false, "slipstream edge growth per metre downstream"},
+      {"propwash.swirl", 1, 0, 1, false, "fraction of the momentum-theory swirl"},
+      {"propwash.swirl_core_ratio", 1, 0.05, 1, false, "solid-body swirl core, fraction of r(s)"},
+      {"propwash.wake_skew", 1, 0, 1, false, "fraction of the cross flow convecting the slipstream"},
+      {"propwash.upstream_extent", 1, 0, 5, false, "inflow applied up to this many R ahead of the disc"},
+      sw("elevon_ground_effect"),
+      {"elevon_ground_effect.k", 1, 0, 1, false, "loss of elevon slipstream dynamic pressure at h = 0"},
+      {"elevon_ground_effect.h0", 1, 0.01, 5, false, "decay height, prop diameters"},
+      sw("ground_pitch_disturbance"),
+      {"ground_pitch_disturbance.moment_coeff", 1, -0.1, 0.1, false, "tau_y / (T D) at h = 0"},
+      {"ground_pitch_disturbance.stiffness_coeff", 1, -1, 1, false, "tau_y / (T D) per rad of pitch at h = 0"},
+      {"ground_pitch_disturbance.h0", 1, 0.01, 5, false, "decay height, prop diameters"},
+
       {"imu.rate_hz", 1, 100, 8000, false, "Hz"},
       {"imu.gyro_noise_density", 1, 0, 0.1, false, "rad/s/sqrt(Hz)"},
       {"imu.accel_noise_density", 1, 0, 1.0, false, "m/s^2/sqrt(Hz)"},
@@ -107,13 +148,23 @@ void check_values(const ParamSpec& spec, const double* v, int n) {
 }  // namespace
 
 const std::vector<ParamSpec>& param_catalog() {
-  static const std::vector<ParamSpec> catalog = build_catalog();
+  static const std::vector<ParamSpec> catalog = [] {
+    std::vector<ParamSpec> c = build_catalog();
+    add_surface_params(c, "wing", true);
+    add_surface_params(c, "canard", true);
+    add_surface_params(c, "elevon", false);
+    return c;
+  }();
   return catalog;
 }
 
 const ParamSpec* find_param_spec(std::string_view name) {
   for (const auto& s : param_catalog())
     if (s.name == name) return &s;
+  // "mixer.<key>": configuration of the mixer plugins, checked against the keys the chosen
+  // plugin declares when it is loaded (src/fsw/plugin_loader.h).
+  static const ParamSpec mixer_key{"mixer.*", 1, -1e6, 1e6, false, "mixer plugin configuration"};
+  if (name.rfind("mixer.", 0) == 0 && name.size() > 6) return &mixer_key;
   return nullptr;
 }
 

@@ -1,0 +1,2 @@
+base: [common/cea.yaml, hover.yaml]
+name: hover_cea

@@ -1,0 +1,2 @@
+base: [common/sea.yaml, hover.yaml]
+name: hover_sea
