@@ -19,18 +19,38 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 
+# Flight-software plugins (shared libraries loaded by name); sets HONGSIM_PLUGIN_DIR.
+add_subdirectory(plugins)
+
 # The library: one folder per architectural layer (sim, physics, sensors, fsw, stand, bench, io).
 file(GLOB_RECURSE HONGSIM_LIB_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/sim/*.cpp ${CMAKE_SOURCE_DIR}/src/physics/*.cpp
   ${CMAKE_SOURCE_DIR}/src/sensors/*.cpp ${CMAKE_SOURCE_DIR}/src/fsw/*.cpp
   ${CMAKE_SOURCE_DIR}/src/stand/*.cpp ${CMAKE_SOURCE_DIR}/src/bench/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
+  ${CMAKE_SOURCE_DIR}/src/io/*.cpp ${CMAKE_SOURCE_DIR}/src/render/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/experiments/*.cpp)
 add_library(hongsim_core STATIC ${HONGSIM_LIB_SOURCES})
 target_include_directories(hongsim_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(hongsim_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp
-  nlohmann_json::nlohmann_json Threads::Threads)
+  nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(hongsim_core PUBLIC
   HONGSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HONGSIM_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(hongsim_core PRIVATE HONGSIM_PLUGIN_DIR="${HONGSIM_PLUGIN_DIR}")
+add_dependencies(hongsim_core hongsim_plugins)  # whatever links the core can load them
+# Off-screen rendering (src/render): OSMesa (libosmesa6-dev) for a GL context without a
+# display; without it the library still builds and rendering fails with a one-line message.
+# PNG stills through libpng (libpng-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+target_link_libraries(hongsim_core PUBLIC PNG::PNG)
+if(OSMESA_FOUND)
+  target_link_libraries(hongsim_core PUBLIC PkgConfig::OSMESA)
+  target_compile_definitions(hongsim_core PRIVATE HONGSIM_HAVE_OSMESA=1)
+else()
+  message(WARNING "OSMesa not found (libosmesa6-dev): hongsim will not be able to render videos")
+  target_compile_definitions(hongsim_core PRIVATE HONGSIM_HAVE_OSMESA=0)
+endif()
 
 file(GLOB HONGSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(hongsim ${HONGSIM_CLI_SOURCES})

@@ -29,8 +29,11 @@
   <include file="rotor.xml"/>
   <include file="powertrain.xml"/>
   <include file="avionics.xml"/>
+  <include file="mixer.xml"/>
   <include file="scene_lab.xml"/>
   <include file="pedestal.xml"/>
+  <!-- Strip-theory wing/canard/elevon aerodynamics, propwash, elevon ground effect. -->
+  <include file="airframe_aero.xml"/>
 
   <compiler angle="degree" autolimits="true"/>
   <size nuserdata="128"/>
@@ -48,12 +51,13 @@
     <default class="airframe">
       <geom contype="0" conaffinity="0" group="0" rgba=".92 .92 .9 1"/>
       <!-- Feet: rubber-capped 3D-printed feet on a lab floor (friction 0.8, estimate).
-           solref 0.005 s (= 50 dt; estimate for a small rubber foot on a hard floor): touch-
-           down impacts settle in ~5 ms instead of the ~20 ms of MuJoCo's 0.02 s default.
-           (At rest either sinks < 0.1 mm: 0.02 mm here, 0.06 mm with the default.) -->
+           solref 0.02 s, MuJoCo's default: a stiffer 0.005 s let a rotor spin-up on the
+           ground (the blade stops' tilting impulse rocking the gear) produce a spurious
+           friction impulse that spun the airframe at 13 rad/s with no warning; at rest the
+           feet sink 0.06 mm. -->
       <default class="landing_gear">
         <geom type="sphere" size="0.012" contype="1" conaffinity="1" condim="3"
-              friction="0.8 0.005 0.0001" solref="0.005 1" rgba=".15 .15 .15 1"/>
+              friction="0.8 0.005 0.0001" solref="0.02 1" rgba=".15 .15 .15 1"/>
       </default>
       <!-- Carbon rod struts carrying the feet: not colliding (only the feet touch). -->
       <default class="gear_strut">

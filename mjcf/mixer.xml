@@ -16,9 +16,11 @@
     <numeric name="mixer.A_max" data="0.1"/>
     <numeric name="mixer.A_deadzone" data="0.002"/>
     <!-- Elevon effectiveness in hover (slipstream), N m per rad of hinge angle per elevon:
-         yaw (K_e) and pitch (K_e_pitch); measured on the held aircraft at hover thrust. -->
-    <numeric name="mixer.K_e" data="0.86"/>
-    <numeric name="mixer.K_e_pitch" data="0.86"/>
+         yaw (K_e) and pitch (K_e_pitch), measured on the held aircraft at hover thrust with
+         all aerodynamic effects on (docs/aerodynamics.md: 3.31 N m/rad differential yaw and
+         2.20 N m/rad symmetric pitch for both elevons, linear within 2 % up to 10 deg). -->
+    <numeric name="mixer.K_e" data="1.65"/>
+    <numeric name="mixer.K_e_pitch" data="1.10"/>
     <numeric name="mixer.elevon_max_deg" data="30"/>
     <!-- Battery compensation as PULSAR: gains hold at V_nominal (6S at 85 % charge). -->
     <numeric name="mixer.V_nominal" data="24.0"/>

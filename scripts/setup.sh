@@ -11,6 +11,7 @@ PACKAGES=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev     # tests and micro-benchmarks
   libosmesa6-dev ffmpeg             # off-screen rendering and video
+  libpng-dev                        # PNG stills (strobe, posters)
   gnuplot-nox                       # PNG plots (pngcairo terminal)
 )
 

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "support/alloc_counter.h"
+
 namespace fs = std::filesystem;
 using hongsim::io::CsvLogWriter;
 using hongsim::io::flight_log_columns;
@@ -24,23 +26,6 @@ using hongsim::io::flight_log_required_columns;
 using hongsim::io::FlightLog;
 using hongsim::io::read_flight_log;
 using hongsim::io::require_columns;
-
-// ---- allocation counter -------------------------------------------------------------------
-// Replaces global operator new to count calls on this thread while armed. Weak, so another
-// test file with its own replacement wins without a link error; the test that relies on it
-// checks that the counter really is in use and skips otherwise.
-namespace {
-thread_local bool t_counting = false;
-thread_local std::size_t t_allocations = 0;
-}  // namespace
-
-__attribute__((weak)) void* operator new(std::size_t size) {
-  if (t_counting) ++t_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-__attribute__((weak)) void operator delete(void* p) noexcept { std::free(p); }
-__attribute__((weak)) void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -265,17 +250,13 @@ TEST(IoFlightLog, WriteRowDoesNotAllocate) {
   std::vector<double> row(writer.column_count(), -2.2250738585072014e-308);
   row[0] = std::nan("");
 
-  t_allocations = 0;
-  t_counting = true;
-  ::operator delete(::operator new(16));  // an explicit call, which cannot be elided
-  t_counting = false;
-  if (t_allocations != 1) GTEST_SKIP() << "operator new is replaced elsewhere in this binary";
-
-  t_allocations = 0;
-  t_counting = true;
+  // The binary's one counting allocator (tests/support/alloc_counter.h) must be live.
+  ASSERT_TRUE(hongsim::test::allocation_counter_works());
+  hongsim::test::CountAllocations count;
   for (int i = 0; i < 1000; ++i) writer.write_row(row.data());
-  t_counting = false;
-  EXPECT_EQ(t_allocations, 0u);
+  count.stop();
+  EXPECT_EQ(count.counts().operator_new, 0u);
+  EXPECT_EQ(count.counts().malloc, 0u);
   EXPECT_EQ(writer.rows_written(), 1000u);
 }
 

@@ -1,11 +1,61 @@
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "bench/bench.h"
 #include "cli/commands.h"
 
 namespace hongsim::cli {
 
 void add_bench_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "Real-time factor of the test stand and of Hong He with all effects on "
-                                          "vs bare mj_step on the same model");
-  cmd->callback([] { throw std::runtime_error("bench: not implemented yet"); });
+                                          "vs bare mj_step on the same model (single thread); writes bench.json");
+  struct Args {
+    std::string out = "out/bench", models = "stand,hong_he", modes = "effects,effects_off,bare";
+    BenchOptions o;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("--out", args->out, "output directory (bench.json)")->capture_default_str();
+  cmd->add_option("--seconds", args->o.seconds, "wall time per stepping mode and model")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--models", args->models, "comma-separated: stand, hong_he")->capture_default_str();
+  cmd->add_option("--steps", args->o.steps,
+                  "exactly N timed steps per mode in one chunk instead of --seconds (for callgrind)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--throttle", args->o.throttle, "hover throttle C of every rotor")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--amplitude", args->o.stand_amplitude, "cyclic amplitude A on the stand")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--settle", args->o.settle_s, "simulated settling time with effects on before timing")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--modes", args->modes, "comma-separated stepping modes to time: effects, effects_off, bare")
+      ->capture_default_str();
+  cmd->add_flag("!--no-contact-gating", args->o.contact_gating,
+                "run MuJoCo's collision detection on every step (for comparison)");
+  cmd->add_flag("--quiet", args->o.quiet, "no progress output");
+  cmd->callback([args] {
+    BenchOptions o = args->o;
+    o.models.clear();
+    std::stringstream list(args->models);
+    for (std::string name; std::getline(list, name, ',');)
+      if (!name.empty()) o.models.push_back(name);
+    if (o.models.empty()) throw std::runtime_error("bench: --models is empty");
+    const char* mode_names[3] = {"effects", "effects_off", "bare"};
+    for (bool& on : o.run_mode) on = false;
+    std::stringstream modes(args->modes);
+    for (std::string name; std::getline(modes, name, ',');) {
+      int k = 0;
+      while (k < 3 && name != mode_names[k]) ++k;
+      if (k == 3) throw std::runtime_error("bench: unknown mode '" + name + "' (effects, effects_off, bare)");
+      o.run_mode[k] = true;
+    }
+    const auto results = run_bench(o);
+    print_bench_table(results);
+    std::filesystem::create_directories(args->out);
+    const auto path = std::filesystem::path(args->out) / "bench.json";
+    write_bench_json(results, o, path);
+    std::printf("bench: wrote %s\n", path.string().c_str());
+  });
 }
 
 }  // namespace hongsim::cli

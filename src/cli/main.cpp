@@ -10,8 +10,11 @@
 int main(int argc, char** argv) {
   CLI::App app{"hongsim - MuJoCo testbed for swashplateless-elevon actuation (Hong He tail-sitter)"};
   app.require_subcommand(1);
+  hongsim::cli::add_run_command(app);
+  hongsim::cli::add_paper_command(app);
   hongsim::cli::add_stand_command(app);
   hongsim::cli::add_bench_command(app);
+  hongsim::cli::add_render_demo_command(app);
   try {
     hongsim::install_mujoco_handlers();
     app.parse(argc, argv);

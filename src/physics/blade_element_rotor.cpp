@@ -11,6 +11,15 @@ namespace {
 
 constexpr int kBlades = 2;
 
+// R^T v for a row-major 3x3 R: what mju_mulMatTVec(res, R, v, 3, 3) computes, in its order
+// (res = +0, then res_j += R_ij v_i for each non-zero v_i, i = 0, 1, 2), without its
+// generic loop and calls (~175 instructions each, 3 per blade per step). Adding R_ij * 0
+// instead of skipping it changes nothing for finite R: the sum starts at +0 and is never
+// -0, so adding a zero leaves it unchanged. Bit-identical to the MuJoCo call.
+inline void rotate_to_frame(double res[3], const double R[9], const double v[3]) {
+  for (int j = 0; j < 3; ++j) res[j] = ((0.0 + R[j] * v[0]) + R[3 + j] * v[1]) + R[6 + j] * v[2];
+}
+
 // Prandtl tip-loss factor for B blades at radius x = r/R and inflow ratio lambda.
 double prandtl_tip_loss(double x, double lambda) {
   const double phi = std::atan2(std::max(lambda, 1e-4), x);
@@ -125,9 +134,9 @@ void BladeElementRotor::step(const mjModel* m, mjData* d, const StepContext& ctx
       // Air velocity relative to the blade origin, and the blade's rotation, in the blade frame.
       double air_W[3], air_B[3], w_B[3], n_B[3];
       mju_sub3(air_W, wind_W, v_W);
-      mju_mulMatTVec(air_B, R_WB, air_W, 3, 3);
-      mju_mulMatTVec(w_B, R_WB, w_body_W, 3, 3);
-      mju_mulMatTVec(n_B, R_WB, n_W, 3, 3);
+      rotate_to_frame(air_B, R_WB, air_W);
+      rotate_to_frame(w_B, R_WB, w_body_W);
+      rotate_to_frame(n_B, R_WB, n_W);
       const double span_w = R_WB[0] * w_W[0] + R_WB[3] * w_W[1] + R_WB[6] * w_W[2];
 
       double f_B[3] = {0, 0, 0}, tau_B[3] = {0, 0, 0};

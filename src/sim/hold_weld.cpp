@@ -11,6 +11,13 @@ void hold_airframe(mjModel* m, mjData* d, const double p_W[3], const double q_WB
   mju_copy3(d->qpos + qadr, p_W);
   mju_copy4(d->qpos + qadr + 3, q_WB);
   mju_zero(d->qvel + m->jnt_dofadr[m->body_jntadr[body]], 6);
+  set_hold_target(m, p_W, q_WB);
+  m->eq_active[weld] = 1;
+  mj_forward(m, d);
+}
+
+void set_hold_target(mjModel* m, const double p_W[3], const double q_WB[4]) {
+  const int weld = require_id(m, mjOBJ_EQUALITY, "hold");
   // Weld data: anchor(3), relpos(3) = world origin in the body frame, relquat(4) = body-to-
   // world rotation inverse, torquescale. body2 is the world.
   double q_BW[4], p_B[3], neg[3] = {-p_W[0], -p_W[1], -p_W[2]};
@@ -20,8 +27,6 @@ void hold_airframe(mjModel* m, mjData* d, const double p_W[3], const double q_WB
   mju_zero3(data);
   mju_copy3(data + 3, p_B);
   mju_copy4(data + 6, q_BW);
-  m->eq_active[weld] = 1;
-  mj_forward(m, d);
 }
 
 void release_airframe(mjModel* m) { m->eq_active[require_id(m, mjOBJ_EQUALITY, "hold")] = 0; }

@@ -88,7 +88,7 @@ double metric_value(const io::FlightLog& log, const MetricSpec& m) {
 
 std::vector<MetricResult> compute_metrics(const io::FlightLog& log, const std::vector<MetricSpec>& specs) {
   std::vector<MetricResult> out;
-  for (const auto& m : specs) out.push_back({m.id, metric_value(log, m)});
+  for (const auto& m : specs) out.push_back({m.id, m.scale * metric_value(log, m)});
   return out;
 }
 

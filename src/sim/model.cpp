@@ -6,6 +6,25 @@
 #include "sim/params.h"
 
 namespace hongsim {
+namespace {
+
+// MuJoCo's parser messages span several lines; hongsim's errors are one line (issue 2).
+std::string one_line(const char* text) {
+  std::string out;
+  bool gap = false;
+  for (const char* c = text; *c; ++c) {
+    if (*c == '\n' || *c == '\r' || *c == '\t' || *c == ' ') {
+      gap = !out.empty();
+      continue;
+    }
+    if (gap) out += ' ';
+    gap = false;
+    out += *c;
+  }
+  return out;
+}
+
+}  // namespace
 
 ModelPtr load_model(const std::filesystem::path& mjcf) {
   install_mujoco_handlers();
@@ -13,7 +32,7 @@ ModelPtr load_model(const std::filesystem::path& mjcf) {
     throw std::runtime_error(mjcf.string() + ": no such MJCF file");
   char error[1024] = "";
   ModelPtr m(mj_loadXML(mjcf.string().c_str(), nullptr, error, sizeof(error)));
-  if (!m) throw std::runtime_error(mjcf.string() + ": MJCF error: " + error);
+  if (!m) throw std::runtime_error(mjcf.string() + ": MJCF error: " + one_line(error));
   try {
     validate_params(m.get());
   } catch (const std::exception& e) {

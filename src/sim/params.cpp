@@ -90,6 +90,7 @@ std::vector<ParamSpec> build_catalog() {
       {"servo.max_deflection_deg", 1, 1, 60, false, "deg, +- mechanical limit"},
 
       sw("wing_aero"),
+      {"wing_aero.update_hz", 1, 100, 100000, false, "Hz, strip evaluation rate (forces held between)"},
       {"wing_aero.flap_carryover", 1, 0, 1, false,
        "alpha shift per rad of elevon deflection on the wing strips ahead of it"},
       sw("propwash"),

@@ -1,5 +1,6 @@
 #include "sim/runner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -159,9 +160,15 @@ RunResult run_scenario(const Scenario& s, const RunOptions& o) {
   std::filesystem::create_directories(o.out_dir);
 
   const Placement placement = place_vehicle(sim, s);
-  // Settle on the gear (motors off) or spin up held in the air before the flight starts.
-  const double pre_roll = placement.held ? 1.5 : 0.3;
+  // Before the flight starts (t0): held in the air, the flight software spins the rotors up
+  // to hover; on the ground the vehicle settles on its gear, then arms: the ESCs ramp the
+  // motors to idle (the thrust model's zero-thrust throttle), as PX4 spools up after arming.
+  // Slamming the light hubs from rest to flight throttle would drive the blades into their
+  // stops (a real ESC's start-up current limit prevents that).
+  const double settle_s = 0.3, spool_s = 0.7;
+  const double pre_roll = placement.held ? 1.5 : settle_s + spool_s;
   const double t0 = pre_roll;
+  const double idle = has_param(m, "mixer.C0") ? param(m, "mixer.C0") : 0.1;
 
   FanWind fans;
   for (const FanSpec& f : s.fans) {
@@ -207,11 +214,16 @@ RunResult run_scenario(const Scenario& s, const RunOptions& o) {
     for (long k = 0; k < total_steps; ++k) {
       if (placement.held && d->time >= t0 - 1e-12 && m->eq_active[hold_weld]) release_airframe(m);
       sim.step1();
-      if (placement.held || d->time >= t0 - 1e-12) fsw.step(sim);
+      if (placement.held || d->time >= t0 - 1e-12) {
+        fsw.step(sim);
+      } else {
+        const double u = idle * std::clamp((d->time - settle_s) / spool_s, 0.0, 1.0);
+        for (int i = 0; i < sim.n_rotors(); ++i) sim.set_throttle(i, u);
+      }
       sim.apply_effects();
       sim.step2();
       const double ft = d->time - t0;
-      if (o.observer) o.observer(sim, ft);
+      if (o.observer) o.observer(sim, fsw, ft);
       if (ft < -1e-12 || (k - std::lround(t0 / dt)) % log_every != 0) continue;
       // One log row (DESIGN §7): truth for pose, sensors for rates and accelerations.
       const FswTelemetry& tm = fsw.telemetry();

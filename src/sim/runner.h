@@ -13,12 +13,11 @@
 #include "sim/metrics.h"
 #include "sim/scenario.h"
 
-struct mjModel_;
-struct mjData_;
-
 namespace hongsim {
 
 class Simulation;
+class FlightSoftware;
+using RunObserver = std::function<void(const Simulation&, const FlightSoftware&, double flight_time)>;
 
 struct RunOptions {
   std::filesystem::path out_dir = "out/run";
@@ -26,7 +25,7 @@ struct RunOptions {
   bool quiet = false;
   bool plots = true;
   // Called after every physics step (e.g. the video recorder); must not modify the data.
-  std::function<void(const Simulation&, double flight_time)> observer;
+  RunObserver observer;
 };
 
 struct RunResult {

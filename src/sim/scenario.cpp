@@ -151,9 +151,19 @@ Waypoint read_waypoint(const YAML::Node& n, const std::string& file, const std::
   return w;
 }
 
-}  // namespace
+// Mappings merge key by key (the derived file wins); anything else is replaced.
+YAML::Node merge(const YAML::Node& base, const YAML::Node& derived) {
+  if (!base.IsMap() || !derived.IsMap()) return YAML::Clone(derived);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& kv : derived) {
+    const std::string k = kv.first.as<std::string>();
+    out[k] = out[k] ? merge(out[k], kv.second) : YAML::Clone(kv.second);
+  }
+  return out;
+}
 
-Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+YAML::Node load_yaml(const std::filesystem::path& file, int depth) {
+  if (depth > 8) throw std::runtime_error(file.string() + ": 'base' chain too deep (a cycle?)");
   YAML::Node root;
   try {
     root = YAML::LoadFile(file.string());
@@ -162,6 +172,28 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
   } catch (const YAML::ParserException& e) {
     throw std::runtime_error(file.string() + ":" + std::to_string(e.mark.line + 1) + ": YAML error: " + e.msg);
   }
+  if (!root.IsMap()) throw std::runtime_error(file.string() + ": a scenario must be a YAML mapping");
+  // A scenario may derive from others ("base: [common/sea.yaml, figure8.yaml]", merged in
+  // order) and change a few keys.
+  if (const YAML::Node base = root["base"]) {
+    std::vector<std::string> files;
+    if (base.IsSequence())
+      for (const auto& b : base) files.push_back(b.as<std::string>());
+    else
+      files.push_back(base.as<std::string>());
+    YAML::Node merged(YAML::NodeType::Map);
+    for (const auto& b : files) merged = merge(merged, load_yaml(file.parent_path() / b, depth + 1));
+    merged = merge(merged, root);
+    merged.remove("base");
+    return merged;
+  }
+  return root;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  YAML::Node root = load_yaml(file, 0);
   for (const auto& o : overrides) apply_override(root, o, file.string());
 
   const std::string f = file.string();
@@ -260,6 +292,7 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
       m.stat = mr.text("stat", "", {"median_abs", "max_abs", "max", "min", "final", "mean", "rms"});
       m.from_s = mr.number("from", 0, 0);
       m.to_s = mr.number("to", 1e9, 0);
+      m.scale = mr.number("scale", 1, 1e-6, 1e6);
       mr.finish();
       s.metrics.push_back(m);
     }

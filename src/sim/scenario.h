@@ -47,6 +47,7 @@ struct MetricSpec {
   std::string signal;    // pos_err_norm, x_err, y_err, z_err, roll_err, pitch_err, yaw_err, speed, pitch, elevon_saturated
   std::string stat;      // median_abs, max_abs, max, min, final, mean, rms
   double from_s = 0, to_s = 1e9;
+  double scale = 1;      // unit conversion of the value (e.g. 100 for cm)
 };
 
 struct Scenario {

@@ -1,10 +1,13 @@
 #include "sim/simulation.h"
 
 #include "physics/blade_element_rotor.h"
+#include "physics/ground_pitch_disturbance.h"
 #include "physics/powertrain.h"
 #include "physics/rotor_geometry.h"
 #include "physics/servo_effect.h"
+#include "physics/wing_aero.h"
 #include "sim/mujoco_errors.h"
+#include "sim/params.h"
 
 namespace hongsim {
 
@@ -28,6 +31,11 @@ Simulation::Simulation(ModelPtr model, std::string name)
     servos_ = servos.get();
     effects_.push_back(std::move(servos));
   }
+  // Airframe aerodynamics (after the rotors: they read this step's rotor inflow and thrust).
+  if (has_effect_params(m, "wing_aero"))
+    effects_.push_back(std::make_unique<WingAero>(m, layout_, rotor_aero_));
+  if (has_effect_params(m, "ground_pitch_disturbance"))
+    effects_.push_back(std::make_unique<GroundPitchDisturbance>(m, layout_, rotor_aero_));
   layout_.check_fits(m);
   data_.reset(mj_makeData(m));
   reset();
@@ -41,7 +49,18 @@ void Simulation::reset() {
   clear_mujoco_warnings(data_.get());
 }
 
-void Simulation::step1() { mj_step1(model_.get(), data_.get()); }
+void Simulation::step1() {
+  mjModel* m = model_.get();
+  collision_skipped_ = gating_on_ && gate_.contacts_impossible(m, data_.get());
+  if (!collision_skipped_) {
+    mj_step1(m, data_.get());
+    return;
+  }
+  const int flags = m->opt.disableflags;
+  m->opt.disableflags = flags | mjDSBL_CONTACT;  // for this mj_step1 only
+  mj_step1(m, data_.get());
+  m->opt.disableflags = flags;
+}
 
 void Simulation::apply_effects() {
   mjData* d = data_.get();

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/contact_gate.h"
 #include "sim/effect.h"
 #include "sim/environment.h"
 #include "sim/model.h"
@@ -42,6 +43,10 @@ class Simulation {
 
   // Bare mj_step mode for the benchmark: all effects off, xfrc_applied left at zero.
   void set_effects_on(bool on) { effects_on_ = on; }
+  // Contact gating (sim/contact_gate.h): step1 skips MuJoCo's collision detection when no
+  // contact is geometrically possible. Exact (same trajectory bit for bit); on by default.
+  void set_contact_gating(bool on) { gating_on_ = on; }
+  bool collision_skipped() const { return collision_skipped_; }  // by the last step1
 
   void set_wind(const WindField* wind) { ctx_.wind = wind ? wind : &still_air_; }
   int n_rotors() const { return n_rotors_; }
@@ -60,6 +65,7 @@ class Simulation {
  private:
   ModelPtr model_;
   DataPtr data_;
+  ContactGate gate_{model_.get()};
   std::string name_;
   StateLayout layout_;
   std::vector<std::unique_ptr<Effect>> effects_;
@@ -73,6 +79,8 @@ class Simulation {
   int n_elevons_ = 0;
   int servo_slot_ = 0;
   bool effects_on_ = true;
+  bool gating_on_ = true;
+  bool collision_skipped_ = false;
 };
 
 }  // namespace hongsim

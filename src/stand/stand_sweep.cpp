@@ -118,11 +118,12 @@ struct RingDown { double per_rev, damping_ratio; };
 RingDown ring_down(Simulation& sim, const RotorRef& rotor, int dof, double pulse_n_m) {
   mjData* d = sim.data();
   const double dt = sim.model()->opt.timestep;
+  const int n_pulse = std::max(1, static_cast<int>(std::lround(5e-4 / dt)));  // 0.5 ms at any dt
   std::vector<double> hinge, t;
   for (int k = 0, n = static_cast<int>(0.3 / dt); k < n; ++k) {
     sim.step1();
     sim.apply_effects();
-    d->qfrc_applied[dof] = k < 5 ? pulse_n_m : 0.0;
+    d->qfrc_applied[dof] = k < n_pulse ? pulse_n_m : 0.0;
     sim.step2();
     hinge.push_back(d->qpos[rotor.blades[0].hinge_qpos]);
     t.push_back(d->time);

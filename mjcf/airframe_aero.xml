@@ -1,0 +1,143 @@
+<mujoco>
+  <!-- Airframe aerodynamics of Hong He (src/physics/wing_aero.*, propwash.*,
+       elevon_ground_effect.h, ground_pitch_disturbance.*; docs/aerodynamics.md).
+       Included once by hong_he.xml. Body frame as in hong_he.xml: x normal to the wing, y span,
+       z towards the tail. Geometry here must match the airframe geoms (checked at load). -->
+  <custom>
+    <!-- ================= wing_aero: strip theory ================= -->
+    <numeric name="wing_aero.enabled" data="1"/>
+    <!-- Strip evaluation rate: 2 kHz = every 5th physics step at dt 1e-4, forces held between.
+         The airframe's aerodynamic time scales (chord/speed >= 20 ms, servo slews 20-40 ms,
+         slipstream following the inflow dynamics) are > 40 steps of it; 2x the 1 kHz mixer.
+         tests/physics_wing_aero_test.cpp checks it against evaluating every step. -->
+    <numeric name="wing_aero.update_hz" data="2000"/>
+    <!-- Flap carry-over: angle-of-attack shift per radian of elevon deflection on the wing
+         strips ahead of an elevon (times their span overlap). Thin-airfoil (Glauert) plain-flap
+         effectiveness for cf/c = 0.06/0.28 = 0.21: tau = 1 - (theta_f - sin theta_f)/pi = 0.57,
+         times the empirical plain-flap correction ~0.8 (DATCOM/Raymer class, moderate
+         deflections, t/c ~ 0.1) = 0.45 over the whole 0.28 m section. The elevon's own strips
+         carry 0.06/0.28 of the section's angle change; the wing's 0.22 m chord the rest:
+         (0.45 * 0.28 - 0.06) / 0.22 = 0.30. -->
+    <numeric name="wing_aero.flap_carryover" data="0.30"/>
+
+    <!-- Main wing: span 1.07 m (paper Table I), chord 0.22 m, leading edge at body z 0.01
+         (hong_he.xml geom main_wing, estimates from the photos). 24 strips of 4.5 cm: ~6
+         across each slipstream (diameter ~0.3 m at the wing). Aspect ratio b/c = 4.86.
+         Oswald e 0.85: rectangular planform (0.8-0.9). -->
+    <numeric name="wing_aero.wing.span" data="1.07"/>
+    <numeric name="wing_aero.wing.chord" data="0.22"/>
+    <numeric name="wing_aero.wing.x" data="0"/>
+    <numeric name="wing_aero.wing.le_z" data="0.01"/>
+    <numeric name="wing_aero.wing.strips" data="24"/>
+    <numeric name="wing_aero.wing.aspect_ratio" data="4.86"/>
+    <numeric name="wing_aero.wing.oswald" data="0.85"/>
+    <!-- Section: symmetric ~11 % foam section (estimate: a tail-sitter that hovers in its own
+         slipstream is usually built symmetric so hover needs no trim), Re ~ 1.5e5 at
+         cruise (9 m/s x 0.22 m). Lift slope 0.9 x 2 pi (low-Re loss vs thin-airfoil 2 pi);
+         stall 14 deg on the finite wing (NACA 0012-class 2-D stall ~12-13 deg at Re 1.6e5, a
+         little later on an AR 4.9 wing); cd0 0.02 and cd2 0.7/rad^2 (NACA 0012-class low-Re
+         drag: 0.011 at 0 deg rising to ~0.025 at 8 deg, plus surface finish); post-stall
+         flat-plate normal force 1.2 (Hoerner, Fluid-Dynamic Drag: rectangular plates of
+         AR ~5; the 2-D value 1.98 applies only to infinite plates). -->
+    <numeric name="wing_aero.wing.cl0" data="0"/>
+    <numeric name="wing_aero.wing.cl_alpha" data="5.7"/>
+    <numeric name="wing_aero.wing.alpha_stall_deg" data="14"/>
+    <numeric name="wing_aero.wing.stall_width_deg" data="3"/>
+    <numeric name="wing_aero.wing.cd0" data="0.02"/>
+    <numeric name="wing_aero.wing.cd2" data="0.7"/>
+    <numeric name="wing_aero.wing.cd90" data="1.2"/>
+
+    <!-- Canard: span 0.50 m, chord 0.10 m, leading edge at z -0.175 (hong_he.xml geom
+         canard, estimates), upstream of the rotor discs: it sees the rotors' inflow. 10 strips
+         of 5 cm. AR 5. Section as the wing but smaller Re (~6e4): slope 5.5/rad, stall 12 deg,
+         cd0 0.025, cd2 0.8 (low-Re sections, Selig/UIUC data class). -->
+    <numeric name="wing_aero.canard.span" data="0.5"/>
+    <numeric name="wing_aero.canard.chord" data="0.1"/>
+    <numeric name="wing_aero.canard.x" data="0"/>
+    <numeric name="wing_aero.canard.le_z" data="-0.175"/>
+    <numeric name="wing_aero.canard.strips" data="10"/>
+    <numeric name="wing_aero.canard.aspect_ratio" data="5.0"/>
+    <numeric name="wing_aero.canard.oswald" data="0.85"/>
+    <numeric name="wing_aero.canard.cl0" data="0"/>
+    <numeric name="wing_aero.canard.cl_alpha" data="5.5"/>
+    <numeric name="wing_aero.canard.alpha_stall_deg" data="12"/>
+    <numeric name="wing_aero.canard.stall_width_deg" data="3"/>
+    <numeric name="wing_aero.canard.cd0" data="0.025"/>
+    <numeric name="wing_aero.canard.cd2" data="0.8"/>
+    <numeric name="wing_aero.canard.cd90" data="1.2"/>
+
+    <!-- Elevons (each): span 0.20 m, chord 0.06 m from the hinge (hong_he.xml bodies
+         elevon1/2, estimates), 4 strips of 5 cm on the elevon body. They are the main wing's
+         trailing-edge flaps, so their finite-span correction uses the wing's aspect ratio.
+         Section: lift slope as the wing. A plain flap loses lift effectiveness gradually, not
+         by a sudden stall (DATCOM plain-flap correction K': ~1 up to 10 deg, ~0.8 at 20 deg,
+         ~0.6 at 30 deg): the elevon's own strips stall progressively from ~22 deg (stall 25,
+         blend 5) while the carry-over stays linear, so the section's flap lift at 30 deg is
+         ~0.7 of linear. cd0 0.03 (hinge gap and blunt 8 mm trailing edge); cd2 0.8; flat
+         plate 1.2. -->
+    <numeric name="wing_aero.elevon.span" data="0.2"/>
+    <numeric name="wing_aero.elevon.chord" data="0.06"/>
+    <numeric name="wing_aero.elevon.strips" data="4"/>
+    <numeric name="wing_aero.elevon.aspect_ratio" data="4.86"/>
+    <numeric name="wing_aero.elevon.oswald" data="0.85"/>
+    <numeric name="wing_aero.elevon.cl0" data="0"/>
+    <numeric name="wing_aero.elevon.cl_alpha" data="5.7"/>
+    <numeric name="wing_aero.elevon.alpha_stall_deg" data="25"/>
+    <numeric name="wing_aero.elevon.stall_width_deg" data="5"/>
+    <numeric name="wing_aero.elevon.cd0" data="0.03"/>
+    <numeric name="wing_aero.elevon.cd2" data="0.8"/>
+    <numeric name="wing_aero.elevon.cd90" data="1.2"/>
+
+    <!-- ================= propwash: momentum-theory slipstream ================= -->
+    <numeric name="propwash.enabled" data="1"/>
+    <!-- 1: dv(s) = v_i (1 + s/sqrt(R^2 + s^2)), radius by continuity (the surfaces sit 0.24 R
+         to 1.7 R behind the disc, where the slipstream is still developing); 2: fully
+         contracted 2 v_i at R/sqrt2 from the disc on (PX4 SIH), for comparison. -->
+    <numeric name="propwash.contraction_model" data="1"/>
+    <!-- Slipstream edge: mixing layer of width 0.1 R at the disc (tip-vortex core, estimate)
+         growing at 0.18 per unit length (vorticity thickness of a single-stream mixing layer,
+         Brown & Roshko 1974): ~7 cm at the elevons. -->
+    <numeric name="propwash.edge_width_ratio" data="0.1"/>
+    <numeric name="propwash.edge_growth" data="0.18"/>
+    <!-- Swirl: uniform across the slipstream (blade circulation ~ r), v_theta = 3Q/(2 pi rho
+         (V + v_i) R^3) ~ 2 m/s at hover, times 0.3: the swirl's load on the wing changes sign
+         across the slipstream axis, so its lifting-surface response is that of ~AR 0.7 lobes,
+         ~0.3 of the strips' AR-4.9 lift slope (Helmbold: 1.1-1.5/rad vs 4.0/rad). Linear inside
+         0.2 r(s): the blades start at 0.035 m = 0.18 R (blade_element.root_radius) behind a
+         16 mm hub. Wing and canard strips only (the elevons see the wing-straightened flow). -->
+    <numeric name="propwash.swirl" data="0.3"/>
+    <numeric name="propwash.swirl_core_ratio" data="0.2"/>
+    <!-- Wake skew by the cross flow in the wing plane (1 = convected with the mean slipstream
+         speed V + 1.5 v_i). -->
+    <numeric name="propwash.wake_skew" data="1"/>
+    <!-- Inflow ahead of the disc (canard) applied up to 1.5 R upstream (faded from 0.75 R):
+         the law gives 0.4 v_i at 0.75 R and 0.17 v_i at 1.5 R. -->
+    <numeric name="propwash.upstream_extent" data="1.5"/>
+
+    <!-- ================= elevon_ground_effect ================= -->
+    <!-- k(h) = 1 - k exp(-(h/D)/h0) on the slipstream dynamic pressure at the elevons,
+         h = trailing-edge height above the floor/pedestal along the slipstream, D = 0.38 m.
+         Paper SI/SIV-A (after Baker et al. 1970): near the ground the elevons' moment "decreased
+         or even disappeared"; on a lifted pedestal it came back. Estimate: in an impinging jet
+         the wall decelerates the axial flow within about one jet diameter of it (stagnation
+         and deflection zone; Beltaos & Rajaratnam 1974); the slipstream is ~0.28 m = 0.74 D
+         wide at the elevons, so the loss is taken to fade to 5 % at h = 0.87 D:
+         k exp(-0.87/h0) = 0.045 with k = 0.9 gives h0 = 0.29. k = 0.9: with its trailing
+         edge on the floor the elevon sits in the stagnation region; ~10 % is left for the
+         wall jet turning past it. Result: standing (h = 0.05 m, h/D = 0.13) k = 0.43; on the
+         0.30 m pedestal (h/D = 0.92) k = 0.96. -->
+    <numeric name="elevon_ground_effect.enabled" data="1"/>
+    <numeric name="elevon_ground_effect.k" data="0.9"/>
+    <numeric name="elevon_ground_effect.h0" data="0.29"/>
+
+    <!-- ================= ground_pitch_disturbance (off: weakly justified) ================= -->
+    <!-- tau_y = T D (moment_coeff + stiffness_coeff theta) exp(-(h/D)/h0). Estimate only: a
+         1 % T D moment (0.08 N m at hover thrust) = the wall-jet/fountain reaction shifted
+         fore-aft by 4 mm, the order of the pod's payload asymmetry (battery on +x, computer on
+         -x); stiffness sign unknown, 0. Decays with the same height as the elevon loss. -->
+    <numeric name="ground_pitch_disturbance.enabled" data="0"/>
+    <numeric name="ground_pitch_disturbance.moment_coeff" data="0.01"/>
+    <numeric name="ground_pitch_disturbance.stiffness_coeff" data="0"/>
+    <numeric name="ground_pitch_disturbance.h0" data="0.29"/>
+  </custom>
+</mujoco>

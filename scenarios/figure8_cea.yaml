@@ -1,0 +1,2 @@
+base: [common/cea.yaml, figure8.yaml]
+name: figure8_cea

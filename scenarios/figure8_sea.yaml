@@ -1,0 +1,2 @@
+base: [common/sea.yaml, figure8.yaml]
+name: figure8_sea

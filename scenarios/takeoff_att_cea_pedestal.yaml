@@ -1,0 +1,3 @@
+base: [common/cea.yaml, takeoff_att.yaml]
+name: takeoff_att_cea_pedestal
+start: {on: pedestal, yaw_deg: 90}

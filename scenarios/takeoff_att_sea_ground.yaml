@@ -1,0 +1,2 @@
+base: [common/sea.yaml, takeoff_att.yaml]
+name: takeoff_att_sea_ground

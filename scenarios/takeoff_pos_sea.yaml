@@ -1,0 +1,2 @@
+base: [common/sea.yaml, takeoff_pos.yaml]
+name: takeoff_pos_sea

@@ -1,0 +1,373 @@
+#include "bench/bench.h"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "fsw/cyclic_throttle.h"
+#include "fsw/rate_timer.h"
+#include "fsw/rotor_angle_estimator.h"
+#include "io/json_file.h"
+#include "physics/blade_element_rotor.h"
+#include "physics/rotor_geometry.h"
+#include "sensors/encoder.h"
+#include "sensors/sensor_config.h"
+#include "sim/hold_weld.h"
+#include "sim/model.h"
+#include "sim/mujoco_errors.h"
+#include "sim/simulation.h"
+
+namespace hongsim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Rotor speed both models start from before settling: ~ hover, sqrt(11 N / k_T 3.9e-5).
+constexpr double kInitialSpinRadS = 530.0;
+
+enum class Mode { kEffects = 0, kEffectsOff = 1, kBare = 2 };
+constexpr int kModes = 3;
+const char* mode_name(int m) {
+  static const char* names[kModes] = {"effects", "effects_off", "bare"};
+  return names[m];
+}
+
+// A model with its host, stepped the way its users step it.
+class BenchCase {
+ public:
+  virtual ~BenchCase() = default;
+  Simulation& sim() { return *sim_; }
+  virtual const char* name() const = 0;
+  virtual std::string mjcf() const = 0;
+  virtual std::string driver() const = 0;
+  // One physics step with all effects on and the model's host (flight-side code) running.
+  virtual void step_effects() = 0;
+
+ protected:
+  std::unique_ptr<Simulation> sim_;
+};
+
+// Hong He held in the air by the weld (z = 1 m, hover attitude, tail down), both rotors at
+// constant hover throttle, elevon servos commanded to 0. No flight software yet: the
+// throttle is constant, so the host costs nothing.
+class HongHeCase final : public BenchCase {
+ public:
+  explicit HongHeCase(const BenchOptions& o) {
+    sim_ = std::make_unique<Simulation>(load_model(bundled_model("hong_he.xml")), "bench hong_he");
+    Simulation& s = *sim_;
+    const double p_W[3] = {0, 0, 1}, q_WB[4] = {0, 1, 0, 0};
+    hold_airframe(s.mutable_model(), s.data(), p_W, q_WB);
+    for (const RotorRef& r : find_rotors(s.model())) s.data()->qvel[r.spin_dof] = kInitialSpinRadS;
+    for (int i = 0; i < s.n_rotors(); ++i) s.set_throttle(i, o.throttle);
+    for (int j = 0; j < s.n_elevons(); ++j) s.set_servo(j, 0.0);
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "held by weld 'hold' at z = 1 m, quat (0 1 0 0); both rotors at constant throttle %.3f "
+                  "from %.0f rad/s, settled %.2f s; servos at 0; no flight software",
+                  o.throttle, kInitialSpinRadS, o.settle_s);
+    driver_ = text;
+  }
+  const char* name() const override { return "hong_he"; }
+  std::string mjcf() const override { return "mjcf/hong_he.xml"; }
+  std::string driver() const override { return driver_; }
+  void step_effects() override { sim_->step(); }
+
+ private:
+  std::string driver_;
+};
+
+// The test stand driven as StandRig drives it: AS5600 encoder at 910 Hz, rotor angle
+// estimator, the cyclic throttle law U = C + A cos(theta - phi) updated at 1 kHz.
+class StandCase final : public BenchCase {
+ public:
+  explicit StandCase(const BenchOptions& o)
+      : encoder_(EncoderParams{}), mixer_timer_(1000.0),
+        cmd_{o.throttle, o.stand_amplitude, 0.0, 0.0} {
+    sim_ = std::make_unique<Simulation>(load_model(bundled_model("test_stand.xml")), "bench stand");
+    encoder_ = Encoder(encoder_params_from_model(sim_->model()));
+    rotor_ = find_rotors(sim_->model()).at(0);
+    sim_->data()->qvel[rotor_.spin_dof] = kInitialSpinRadS;
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "cyclic law C = %.3f, A = %.3f, phi = 0, from the AS5600 encoder (910 Hz) via the angle "
+                  "estimator at the 1 kHz mixer rate, as StandRig; from %.0f rad/s, settled %.2f s",
+                  o.throttle, o.stand_amplitude, kInitialSpinRadS, o.settle_s);
+    driver_ = text;
+  }
+  const char* name() const override { return "stand"; }
+  std::string mjcf() const override { return "mjcf/test_stand.xml"; }
+  std::string driver() const override { return driver_; }
+  void step_effects() override {
+    Simulation& s = *sim_;
+    mjData* d = s.data();
+    s.step1();
+    const double angle = rotor_.spin_sign * d->qpos[rotor_.spin_qpos];
+    EncoderReading reading;
+    if (encoder_.update(angle, d->time, reading)) estimator_.on_reading(reading);
+    if (mixer_timer_.due(d->time))
+      s.set_throttle(0, cyclic_throttle(cmd_, estimator_.angle_at(d->time), rotor_.spin_sign));
+    s.apply_effects();
+    s.step2();
+  }
+
+ private:
+  RotorRef rotor_{};
+  Encoder encoder_;
+  RotorAngleEstimator estimator_;
+  RateTimer mixer_timer_;
+  CyclicCommand cmd_;
+  std::string driver_;
+};
+
+std::unique_ptr<BenchCase> make_case(const std::string& name, const BenchOptions& o) {
+  if (name == "stand") return std::make_unique<StandCase>(o);
+  if (name == "hong_he") return std::make_unique<HongHeCase>(o);
+  throw std::runtime_error("bench: unknown model '" + name + "' (known: stand, hong_he)");
+}
+
+// The timed loops. Kept free of anything but the stepping itself. Returns the number of
+// steps whose collision detection the contact gate skipped.
+__attribute__((noinline)) long step_mode(BenchCase& c, int mode, long n) {
+  Simulation& s = c.sim();
+  long skipped = 0;
+  switch (static_cast<Mode>(mode)) {
+    case Mode::kEffects:
+      for (long k = 0; k < n; ++k) { c.step_effects(); skipped += s.collision_skipped(); }
+      break;
+    case Mode::kEffectsOff:
+      for (long k = 0; k < n; ++k) { s.step(); skipped += s.collision_skipped(); }
+      break;
+    case Mode::kBare: {
+      const mjModel* m = s.model();
+      mjData* d = s.data();
+      for (long k = 0; k < n; ++k) mj_step(m, d);
+      check_mujoco_warnings(d, s.name());
+      break;
+    }
+  }
+  return skipped;
+}
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+BenchResult bench_model(const std::string& model_name, const BenchOptions& o) {
+  std::unique_ptr<BenchCase> bc = make_case(model_name, o);
+  Simulation& s = bc->sim();
+  s.set_contact_gating(o.contact_gating);
+  const mjModel* m = s.model();
+  const double dt = m->opt.timestep;
+
+  // Settle with effects on (rotor speed, inflow, motor current reach their steady state).
+  s.set_effects_on(true);
+  step_mode(*bc, 0, std::lround(o.settle_s / dt));
+
+  // One saved state per mode, all starting from the settled state.
+  // effects_off and bare: the rotors keep the settled spin and coast; no motor torque
+  // (ctrl) and no aerodynamic force (xfrc_applied) is left over from the effects.
+  DataPtr state[kModes];
+  for (int mode = 0; mode < kModes; ++mode) {
+    state[mode].reset(mj_makeData(m));
+    mjData* st = state[mode].get();
+    mj_copyData(st, m, s.data());
+    if (mode != static_cast<int>(Mode::kEffects)) {
+      mju_zero(st->ctrl, m->nu);
+      mju_zero(st->xfrc_applied, 6 * m->nbody);
+    }
+  }
+  struct Chunk { double wall_s, cpu_s; long skipped; };
+  auto run_chunk = [&](int mode, long n) {
+    mj_copyData(s.data(), m, state[mode].get());
+    s.set_effects_on(mode != static_cast<int>(Mode::kEffectsOff));
+    const double c0 = thread_cpu_s();
+    const auto t0 = Clock::now();
+    const long skipped = step_mode(*bc, mode, n);
+    const Chunk c{seconds_since(t0), thread_cpu_s() - c0, skipped};
+    mj_copyData(state[mode].get(), m, s.data());
+    return c;
+  };
+
+  BenchResult r;
+  r.name = bc->name();
+  r.mjcf = bc->mjcf();
+  r.driver = bc->driver();
+  r.dt = dt;
+  BenchModeResult* res[kModes] = {&r.effects, &r.effects_off, &r.bare};
+  auto account = [&](int mode, long n, const Chunk& c) {
+    BenchModeResult& mr = *res[mode];
+    mr.wall_s += c.wall_s;
+    mr.cpu_s += c.cpu_s;
+    mr.steps += n;
+    mr.collision_skipped += c.skipped;
+    const double us = 1e6 * c.wall_s / n;
+    mr.best_chunk_us = mr.best_chunk_us > 0 ? std::min(mr.best_chunk_us, us) : us;
+  };
+
+  if (o.steps > 0) {
+    for (int mode = 0; mode < kModes; ++mode)
+      if (o.run_mode[mode]) account(mode, o.steps, run_chunk(mode, o.steps));
+  } else {
+    // Warm up (caches, branch predictors, CPU clock) and size the chunks.
+    long chunk_steps[kModes] = {0, 0, 0};
+    for (int mode = 0; mode < kModes; ++mode) {
+      if (!o.run_mode[mode]) continue;
+      long n = 0;
+      double wall = 0;
+      while (wall < 0.1) { wall += run_chunk(mode, 500).wall_s; n += 500; }
+      chunk_steps[mode] = std::max(500L, std::lround(o.chunk_s * n / wall));
+    }
+    for (bool more = true; more;) {
+      more = false;
+      for (int mode = 0; mode < kModes; ++mode) {
+        if (!o.run_mode[mode] || res[mode]->wall_s >= o.seconds) continue;
+        account(mode, chunk_steps[mode], run_chunk(mode, chunk_steps[mode]));
+        more = more || res[mode]->wall_s < o.seconds;
+      }
+    }
+  }
+  for (int mode = 0; mode < kModes; ++mode) res[mode]->sim_s = res[mode]->steps * dt;
+
+  // Structure of the effects-mode state.
+  mj_copyData(s.data(), m, state[0].get());
+  r.ngeom = m->ngeom;
+  for (int g = 0; g < m->ngeom; ++g) r.ngeom_collidable += (m->geom_contype[g] || m->geom_conaffinity[g]) ? 1 : 0;
+  r.nbody = m->nbody;
+  r.nv = m->nv;
+  r.nefc = s.data()->nefc;
+  r.ncon = s.data()->ncon;
+  for (int i = 0; i < s.n_rotors(); ++i) {
+    r.rotor_speed_rad_s.push_back(s.data()->qvel[s.rotor_aero().rotors()[i].spin_dof]);
+    r.rotor_thrust_n.push_back(s.rotor_aero().telemetry(s.data(), i)[RotorAeroTelemetry::kThrust]);
+  }
+  r.collision_skipped_fraction = r.effects.steps ? double(r.effects.collision_skipped) / r.effects.steps : 0;
+  r.peak_rss_mb = peak_rss_mb();
+  return r;
+}
+
+}  // namespace
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;  // Linux: kilobytes
+}
+
+std::vector<BenchResult> run_bench(const BenchOptions& o) {
+  if (!(o.seconds > 0) && o.steps <= 0) throw std::runtime_error("bench: --seconds must be > 0");
+  std::vector<BenchResult> out;
+  const double baseline = peak_rss_mb();
+  for (const std::string& name : o.models) {
+    if (!o.quiet) std::fprintf(stderr, "bench: %s ...\n", name.c_str());
+    out.push_back(bench_model(name, o));
+    out.back().process_baseline_rss_mb = baseline;
+  }
+  return out;
+}
+
+void print_bench_table(const std::vector<BenchResult>& results) {
+  std::printf("%-8s %-8s %-12s %9s %9s %9s %9s %11s %8s %8s\n", "model", "dt_s", "mode", "steps",
+              "us/step", "best_us", "cpu_us", "steps/s", "RTF", "ratio");
+  for (const BenchResult& r : results) {
+    const BenchModeResult* modes[kModes] = {&r.effects, &r.effects_off, &r.bare};
+    for (int mode = 0; mode < kModes; ++mode) {
+      const BenchModeResult& mr = *modes[mode];
+      if (mr.steps == 0) continue;
+      std::printf("%-8s %-8.1e %-12s %9ld %9.3f %9.3f %9.3f %11.0f %8.2f %8.3f\n", r.name.c_str(), r.dt,
+                  mode_name(mode), mr.steps, mr.us_per_step(), mr.best_chunk_us,
+                  1e6 * mr.cpu_s / mr.steps, mr.steps_per_s(), mr.rtf(),
+                  r.bare.steps ? mr.us_per_step() / r.bare.us_per_step() : 0.0);
+    }
+    std::printf("%-8s peak RSS %.1f MB; ngeom %d (%d collidable), nbody %d, nv %d, nefc %d, ncon %d; "
+                "collision skipped on %.1f %% of steps\n",
+                r.name.c_str(), r.peak_rss_mb, r.ngeom, r.ngeom_collidable, r.nbody, r.nv, r.nefc,
+                r.ncon, 100 * r.collision_skipped_fraction);
+  }
+  for (const BenchResult& r : results)
+    if (r.name == "hong_he" && r.effects.steps && r.bare.steps)
+      std::printf("hong_he targets (issue 2): RTF %.2f (>= 10: %s), overhead %.3f (<= 1.5: %s), peak RSS %.1f MB "
+                  "(< 100: %s; %.1f MB before any model was loaded)\n",
+                  r.effects.rtf(), r.effects.rtf() >= 10 ? "yes" : "NO", r.overhead_ratio(),
+                  r.overhead_ratio() <= 1.5 ? "yes" : "NO", r.peak_rss_mb, r.peak_rss_mb < 100 ? "yes" : "NO",
+                  r.process_baseline_rss_mb);
+}
+
+void write_bench_json(const std::vector<BenchResult>& results, const BenchOptions& o,
+                      const std::filesystem::path& path) {
+  nlohmann::json models = nlohmann::json::array();
+  for (const BenchResult& r : results) {
+    nlohmann::json j;
+    j["name"] = r.name;
+    j["dt"] = r.dt;
+    j["steps_per_s"] = r.effects.steps_per_s();
+    j["rtf"] = r.effects.rtf();
+    j["bare_rtf"] = r.bare.rtf();
+    j["overhead_ratio"] = r.overhead_ratio();
+    j["peak_rss_mb"] = r.peak_rss_mb;
+    j["effects_off_rtf"] = r.effects_off.rtf();
+    j["bare_steps_per_s"] = r.bare.steps_per_s();
+    nlohmann::json modes;
+    const BenchModeResult* mr[kModes] = {&r.effects, &r.effects_off, &r.bare};
+    for (int mode = 0; mode < kModes; ++mode)
+      modes[mode_name(mode)] = {{"steps", mr[mode]->steps},
+                                {"wall_s", mr[mode]->wall_s},
+                                {"sim_s", mr[mode]->sim_s},
+                                {"us_per_step", mr[mode]->us_per_step()},
+                                {"best_chunk_us_per_step", mr[mode]->best_chunk_us},
+                                {"cpu_s", mr[mode]->cpu_s},
+                                {"rtf", mr[mode]->rtf()}};
+    j["modes"] = modes;
+    j["notes"] = {{"mjcf", r.mjcf},
+                  {"driver", r.driver},
+                  {"ngeom", r.ngeom},
+                  {"ngeom_collidable", r.ngeom_collidable},
+                  {"nbody", r.nbody},
+                  {"nv", r.nv},
+                  {"nefc", r.nefc},
+                  {"ncon", r.ncon},
+                  {"collision_skipped_fraction", r.collision_skipped_fraction},
+                  {"rotor_speed_rad_s", r.rotor_speed_rad_s},
+                  {"rotor_thrust_n", r.rotor_thrust_n},
+                  {"peak_rss", "process peak (getrusage ru_maxrss) after this model's runs; "
+                               "models run in the listed order"}};
+    if (r.name == "hong_he")
+      j["targets"] = {{"rtf_min", 10.0},
+                      {"overhead_ratio_max", 1.5},
+                      {"peak_rss_mb_max", 100.0},
+                      {"met", r.effects.rtf() >= 10.0 && r.overhead_ratio() <= 1.5 && r.peak_rss_mb < 100.0}};
+    models.push_back(j);
+  }
+  nlohmann::json doc;
+  doc["models"] = models;
+  doc["process_baseline_rss_mb"] = results.empty() ? 0.0 : results.front().process_baseline_rss_mb;
+  doc["options"] = {{"seconds_per_mode", o.seconds},
+                    {"fixed_steps", o.steps},
+                    {"chunk_s", o.chunk_s},
+                    {"throttle", o.throttle},
+                    {"stand_amplitude", o.stand_amplitude},
+                    {"settle_s", o.settle_s},
+                    {"contact_gating", o.contact_gating},
+                    {"threads", 1}};
+  doc["definitions"] = {
+      {"rtf", "simulated time / wall time, effects mode (all effects on, host running)"},
+      {"bare_rtf", "same model and warm state stepped with plain mj_step"},
+      {"effects_off_rtf", "hongsim Simulation::step with set_effects_on(false)"},
+      {"overhead_ratio", "wall time per step, effects / bare"}};
+  doc["build"] = {{"version", HONGSIM_VERSION}, {"mujoco", mj_versionString()}};
+  io::write_json(path, doc);
+}
+
+}  // namespace hongsim

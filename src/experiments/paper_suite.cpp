@@ -1,0 +1,209 @@
+#include "experiments/paper_suite.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+#include "io/atomic_file.h"
+#include "io/flight_log.h"
+#include "io/json_file.h"
+#include "io/plot.h"
+#include "sim/metrics.h"
+#include "sim/progress.h"
+#include "stand/parallel_jobs.h"
+
+namespace hongsim {
+namespace {
+
+std::string fmt(const std::optional<double>& v, int digits = 2) {
+  if (!v || !std::isfinite(*v)) return "-";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << *v;
+  return os.str();
+}
+
+std::string stem(const std::filesystem::path& p) { return p.stem().string(); }
+
+void plot_pair(const std::filesystem::path& png, const std::string& title, const std::string& signal,
+               const std::string& unit, const std::map<std::string, io::FlightLog>& logs,
+               const std::vector<std::string>& runs) {
+  io::PlotSpec p;
+  p.title = title;
+  p.xlabel = "t (s)";
+  p.ylabel = signal + " (" + unit + ")";
+  for (const auto& r : runs) {
+    auto it = logs.find(r);
+    if (it == logs.end()) continue;
+    p.series.push_back({r, it->second.column("t"), metric_signal(it->second, signal), "lines"});
+  }
+  if (!p.series.empty()) io::plot_png(png, p);
+}
+
+void write_figures(const std::filesystem::path& dir, const std::map<std::string, io::FlightLog>& logs) {
+  const std::filesystem::path fig = dir / "figures";
+  std::filesystem::create_directories(fig);
+  plot_pair(fig / "takeoff_att_pitch_error.png", "Take-off in attitude mode: pitch error (paper Fig. 6)", "pitch_err",
+            "deg", logs, {"takeoff_att_cea_ground", "takeoff_att_cea_pedestal", "takeoff_att_sea_ground"});
+  plot_pair(fig / "takeoff_pos_x_error.png", "Take-off in position mode: x error (paper Fig. 7)", "x_err", "m", logs,
+            {"takeoff_pos_cea", "takeoff_pos_sea"});
+  plot_pair(fig / "takeoff_pos_pitch_error.png", "Take-off in position mode: pitch error (paper Fig. 7)", "pitch_err",
+            "deg", logs, {"takeoff_pos_cea", "takeoff_pos_sea"});
+  plot_pair(fig / "wind_hover_x_error.png", "Hover under balanced fan wind: x error (paper Fig. 11b)", "x_err", "m",
+            logs, {"wind_hover_cea", "wind_hover_sea"});
+  plot_pair(fig / "wind_hover_pitch_error.png", "Hover under balanced fan wind: pitch error", "pitch_err", "deg", logs,
+            {"wind_hover_cea", "wind_hover_sea"});
+  plot_pair(fig / "wind_step_x_yaw_error.png", "Forward steps, one-sided fan: yaw error (paper Fig. 12)", "yaw_err",
+            "deg", logs, {"wind_step_x_cea", "wind_step_x_sea"});
+  plot_pair(fig / "wind_step_y_yaw_error.png", "Lateral steps, one-sided fan: yaw error (paper Fig. 13)", "yaw_err",
+            "deg", logs, {"wind_step_y_cea", "wind_step_y_sea"});
+  plot_pair(fig / "transition_pitch.png", "Transition to fixed-wing flight: pitch (paper Fig. 14)", "pitch", "deg",
+            logs, {"transition_sea"});
+  plot_pair(fig / "transition_speed.png", "Transition to fixed-wing flight: speed", "speed", "m/s", logs,
+            {"transition_sea"});
+  // Figure of eight: box plots of the absolute errors (paper Fig. 10) and the top view (Fig. 9).
+  if (logs.count("figure8_sea") && logs.count("figure8_cea")) {
+    auto window = [&](const std::string& run, const std::string& signal, double scale) {
+      const io::FlightLog& log = logs.at(run);
+      const auto& t = log.column("t");
+      const auto v = metric_signal(log, signal);
+      std::vector<double> out;
+      for (std::size_t i = 0; i < t.size(); ++i)
+        if (t[i] >= 2 && t[i] <= 27) out.push_back(std::fabs(v[i]) * scale);
+      return out;
+    };
+    io::plot_boxplot_png(fig / "figure8_position_error_box.png", "Figure of eight: |position error| (paper Fig. 10)",
+                         "cm", {{"SEA", window("figure8_sea", "pos_err_norm", 100)},
+                                {"CEA", window("figure8_cea", "pos_err_norm", 100)}});
+    io::plot_boxplot_png(fig / "figure8_yaw_error_box.png", "Figure of eight: |yaw error| (paper Fig. 10)", "deg",
+                         {{"SEA", window("figure8_sea", "yaw_err", 1)}, {"CEA", window("figure8_cea", "yaw_err", 1)}});
+    io::PlotSpec top;
+    top.title = "Figure of eight, top view (paper Fig. 9)";
+    top.xlabel = "x (m)";
+    top.ylabel = "y (m)";
+    top.width = top.height = 700;
+    const io::FlightLog& sea = logs.at("figure8_sea");
+    top.series.push_back({"reference", sea.column("sp_pos_x"), sea.column("sp_pos_y"), "lines"});
+    top.series.push_back({"SEA", sea.column("pos_x"), sea.column("pos_y"), "lines"});
+    const io::FlightLog& cea = logs.at("figure8_cea");
+    top.series.push_back({"CEA", cea.column("pos_x"), cea.column("pos_y"), "lines"});
+    io::plot_png(fig / "figure8_top_view.png", top);
+  }
+}
+
+}  // namespace
+
+std::vector<PaperComparison> read_paper_index(const std::filesystem::path& index) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(index.string());
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(index.string() + ": " + e.what());
+  }
+  std::vector<PaperComparison> out;
+  const auto dir = index.parent_path();
+  auto number = [](const YAML::Node& n) -> std::optional<double> {
+    if (!n || n.IsNull()) return std::nullopt;
+    return n.as<double>();
+  };
+  for (const auto& c : root["comparisons"]) {
+    PaperComparison p;
+    p.id = c["id"].as<std::string>();
+    p.metric = c["metric"].as<std::string>();
+    p.better = c["better"] ? c["better"].as<std::string>() : "";
+    p.sea = dir / c["sea"].as<std::string>();
+    if (c["cea"]) p.cea = dir / c["cea"].as<std::string>();
+    p.paper_sea = number(c["paper_sea"]);
+    p.paper_cea = number(c["paper_cea"]);
+    out.push_back(p);
+  }
+  return out;
+}
+
+PaperResult run_paper_suite(const PaperOptions& o) {
+  const std::filesystem::path index =
+      o.index.empty() ? std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios" / "paper.yaml" : o.index;
+  PaperResult result;
+  result.comparisons = read_paper_index(index);
+  std::vector<std::filesystem::path> files;
+  std::set<std::string> seen;
+  for (const auto& c : result.comparisons)
+    for (const auto& f : {c.sea, c.cea})
+      if (!f.empty() && seen.insert(f.string()).second) files.push_back(f);
+  // Load everything first: a bad scenario fails before any simulation time is spent.
+  std::vector<Scenario> scenarios;
+  for (const auto& f : files) scenarios.push_back(load_scenario(f, o.overrides));
+
+  result.runs.resize(scenarios.size());
+  Progress progress("hongsim paper", static_cast<int>(scenarios.size()), o.quiet);
+  run_parallel(static_cast<int>(scenarios.size()), o.threads, [&](int i) {
+    RunOptions ro;
+    ro.out_dir = o.out_dir / scenarios[i].name;
+    ro.quiet = true;
+    if (o.observer_for) ro.observer = o.observer_for(scenarios[i]);
+    result.runs[i] = run_scenario(scenarios[i], ro);
+    if (o.on_run_finished) o.on_run_finished(scenarios[i]);
+    progress.advance();
+  });
+
+  std::map<std::string, const RunResult*> by_file;
+  for (std::size_t i = 0; i < files.size(); ++i) by_file[files[i].string()] = &result.runs[i];
+  auto value = [&](const std::filesystem::path& f, const std::string& metric) -> std::optional<double> {
+    if (f.empty()) return std::nullopt;
+    for (const auto& m : by_file.at(f.string())->metrics)
+      if (m.id == metric) return m.value;
+    throw std::runtime_error("paper: scenario " + f.string() + " has no metric '" + metric + "'");
+  };
+  nlohmann::json comparisons = nlohmann::json::array();
+  for (auto& c : result.comparisons) {
+    c.sim_sea = value(c.sea, c.metric);
+    c.sim_cea = value(c.cea, c.metric);
+    if (c.sim_sea && c.sim_cea && !c.better.empty())
+      c.direction_matches = c.better == "sea_lower" ? *c.sim_sea < *c.sim_cea : *c.sim_sea > *c.sim_cea;
+    auto j = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+    comparisons.push_back({{"id", c.id}, {"sim_sea", j(c.sim_sea)}, {"sim_cea", j(c.sim_cea)},
+                           {"paper_sea", j(c.paper_sea)}, {"paper_cea", j(c.paper_cea)},
+                           {"direction_matches", c.direction_matches ? nlohmann::json(*c.direction_matches)
+                                                                     : nlohmann::json(nullptr)}});
+  }
+  nlohmann::json saturation;
+  for (const auto& r : result.runs) saturation[r.name] = r.elevon_saturated_fraction;
+  io::write_json(o.out_dir / "paper.json", {{"comparisons", comparisons}, {"elevon_saturated_fraction", saturation}});
+
+  std::map<std::string, io::FlightLog> logs;
+  for (const auto& r : result.runs) logs.emplace(r.name, io::read_flight_log(r.log_csv));
+  write_figures(o.out_dir, logs);
+
+  std::ostringstream md;
+  md << "# hongsim paper: SEA vs CEA, simulation next to the paper\n\n"
+     << "Every experiment of the paper's section IV, flown in simulation with the same metric definitions "
+        "(median and maximum of absolute errors over the same windows). The simulation is not the aircraft: "
+        "expect the same direction and similar ratios, not the same numbers.\n\n"
+     << "| comparison | sim SEA | sim CEA | paper SEA | paper CEA | direction as in the paper |\n"
+     << "|---|---|---|---|---|---|\n";
+  int matches = 0, counted = 0;
+  for (const auto& c : result.comparisons) {
+    md << "| " << c.id << " | " << fmt(c.sim_sea) << " | " << fmt(c.sim_cea) << " | " << fmt(c.paper_sea) << " | "
+       << fmt(c.paper_cea) << " | "
+       << (c.direction_matches ? (*c.direction_matches ? "yes" : "**no**") : std::string("(SEA only)")) << " |\n";
+    if (c.direction_matches) { ++counted; matches += *c.direction_matches; }
+  }
+  md << "\n" << matches << " of " << counted << " SEA/CEA comparisons go the paper's way.\n\n"
+     << "## Elevon saturation (the paper's explanation, measured)\n\n| run | share of time with an elevon at its limit |\n|---|---|\n";
+  for (const auto& r : result.runs) md << "| " << r.name << " | " << fmt(100 * r.elevon_saturated_fraction, 1) << " % |\n";
+  md << "\n## Figures\n\n";
+  for (const char* f : {"takeoff_att_pitch_error", "takeoff_pos_x_error", "takeoff_pos_pitch_error",
+                        "figure8_top_view", "figure8_position_error_box", "figure8_yaw_error_box",
+                        "wind_hover_x_error", "wind_hover_pitch_error", "wind_step_x_yaw_error",
+                        "wind_step_y_yaw_error", "transition_pitch", "transition_speed"})
+    if (std::filesystem::exists(o.out_dir / "figures" / (std::string(f) + ".png")))
+      md << "![" << f << "](figures/" << f << ".png)\n";
+  io::write_file_atomically(o.out_dir / "report.md", md.str());
+  return result;
+}
+
+}  // namespace hongsim

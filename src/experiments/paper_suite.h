@@ -1,0 +1,42 @@
+#pragma once
+// `hongsim paper`: every experiment of the paper (scenarios/paper.yaml) for SEA and CEA,
+// compared with the paper's numbers using the paper's metric definitions, with plots in the
+// style of its figures and the measured elevon saturation behind its explanation.
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/runner.h"
+
+namespace hongsim {
+
+struct PaperComparison {
+  std::string id, metric, better;                 // better: sea_lower | sea_higher | "" (SEA only)
+  std::filesystem::path sea, cea;                 // scenario files (cea may be empty)
+  std::optional<double> paper_sea, paper_cea;
+  std::optional<double> sim_sea, sim_cea;
+  std::optional<bool> direction_matches;
+};
+
+struct PaperOptions {
+  std::filesystem::path index = "";   // default: bundled scenarios/paper.yaml
+  std::filesystem::path out_dir = "out/paper";
+  std::vector<std::string> overrides; // --set, applied to every scenario
+  int threads = 2;
+  bool quiet = false;
+  // Optional per-scenario hook (video recording): returns an observer for that run.
+  std::function<RunObserver(const Scenario&)> observer_for;
+  std::function<void(const Scenario&)> on_run_finished;  // on the thread that ran it
+};
+
+struct PaperResult {
+  std::vector<PaperComparison> comparisons;
+  std::vector<RunResult> runs;
+};
+
+std::vector<PaperComparison> read_paper_index(const std::filesystem::path& index);
+PaperResult run_paper_suite(const PaperOptions& options);
+
+}  // namespace hongsim
