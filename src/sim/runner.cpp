@@ -224,7 +224,8 @@ RunResult run_scenario(const Scenario& s, const RunOptions& o) {
       sim.step2();
       const double ft = d->time - t0;
       if (o.observer) o.observer(sim, fsw, ft);
-      if (ft < -1e-12 || (k - std::lround(t0 / dt)) % log_every != 0) continue;
+      const long flight_step = k + 1 - std::lround(t0 / dt);  // 0 at t0
+      if (flight_step < 0 || flight_step % log_every != 0) continue;
       // One log row (DESIGN §7): truth for pose, sensors for rates and accelerations.
       const FswTelemetry& tm = fsw.telemetry();
       const Eigen::Quaterniond q_NB = frames::q_NB_from_world(d->xquat + 4 * airframe);

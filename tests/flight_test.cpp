@@ -1,0 +1,138 @@
+// Closed-loop flight: the runner, the flight-software host and both mixers on the full model.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <optional>
+#include <fstream>
+#include <sstream>
+
+#include "io/flight_log.h"
+#include "sim/metrics.h"
+#include "sim/runner.h"
+#include "sim/scenario.h"
+
+namespace hongsim {
+namespace {
+
+std::filesystem::path scenario_file(const std::string& name) {
+  return std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios" / name;
+}
+
+std::filesystem::path temp_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hongsim_flight_" + name);
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+std::string read(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A bundled scenario run into a fresh temp dir, quietly, without plots (and, by default,
+// without its metrics, whose windows may lie beyond a shortened duration).
+RunResult quick_run(const std::string& file, const std::vector<std::string>& overrides, const std::string& tag,
+                    std::optional<std::uint64_t> seed = std::nullopt, bool metrics = false) {
+  Scenario s = load_scenario(scenario_file(file), overrides);
+  if (!metrics) s.metrics.clear();
+  RunOptions o;
+  o.out_dir = temp_dir(tag);
+  o.quiet = true;
+  o.plots = false;
+  o.seed = seed;
+  return run_scenario(s, o);
+}
+
+double metric(const RunResult& r, const std::string& id) {
+  for (const auto& m : r.metrics)
+    if (m.id == id) return m.value;
+  ADD_FAILURE() << "no metric " << id;
+  return 1e9;
+}
+
+// Issue 3: closed-loop hover holds +-2 cm for 10 s in still air, for SEA and CEA. Measured
+// 1.0 cm max for both (seed 1), so the 2 cm bound leaves the margin the issue asks for.
+class HoverHolds : public testing::TestWithParam<const char*> {};
+
+TEST_P(HoverHolds, WithinTwoCentimetres) {
+  const std::string name = std::string("hover_") + GetParam();
+  const RunResult r = quick_run(name + ".yaml", {}, name, std::nullopt, true);
+  EXPECT_LT(metric(r, "pos_err_max_m"), 0.02);
+  EXPECT_EQ(r.elevon_saturated_fraction, 0.0);
+  const io::FlightLog log = io::read_flight_log(r.log_csv);
+  EXPECT_NEAR(log.column("t").back(), 10.0, 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(Actuations, HoverHolds, testing::Values("sea", "cea"));
+
+TEST(FlightRun, SameSeedGivesTheSameLogBitForBit) {
+  const auto a = quick_run("hover_sea.yaml", {"duration=3"}, "det_a").log_csv;
+  const auto b = quick_run("hover_sea.yaml", {"duration=3"}, "det_b").log_csv;
+  EXPECT_EQ(read(a), read(b));
+}
+
+TEST(FlightRun, OtherSeedChangesTheSensorNoise) {
+  const auto a = quick_run("hover_sea.yaml", {"duration=1"}, "seed_a").log_csv;
+  const auto b = quick_run("hover_sea.yaml", {"duration=1"}, "seed_b", 7).log_csv;
+  EXPECT_NE(read(a), read(b));
+}
+
+TEST(FlightRun, LogHasTheDesignColumnsAndASidecar) {
+  const RunResult r = quick_run("hover_cea.yaml", {"duration=0.5"}, "columns");
+  const io::FlightLog log = io::read_flight_log(r.log_csv);  // throws if a required column is missing
+  EXPECT_EQ(log.rows(), 101u);  // 200 Hz over 0.5 s, both ends
+  EXPECT_TRUE(std::filesystem::exists(r.log_csv.parent_path() / "log.json"));
+  EXPECT_TRUE(std::filesystem::exists(r.log_csv.parent_path() / "metrics.json"));
+}
+
+TEST(Scenario, UnknownKeyNamesFileLineAndKey) {
+  const auto dir = temp_dir("bad_key");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "bad.yaml") << "duration: 5\ntrajectroy:\n  type: hold\n";
+  try {
+    load_scenario(dir / "bad.yaml");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("bad.yaml:2"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("trajectroy"), std::string::npos) << msg;
+  }
+}
+
+TEST(Scenario, OutOfRangeAndWrongTypeAreErrors) {
+  EXPECT_THROW(load_scenario(scenario_file("hover_sea.yaml"), {"duration=-1"}), std::runtime_error);
+  EXPECT_THROW(load_scenario(scenario_file("hover_sea.yaml"), {"duration=abc"}), std::runtime_error);
+  EXPECT_THROW(load_scenario(scenario_file("hover_sea.yaml"), {"start.on=roof"}), std::runtime_error);
+}
+
+TEST(Scenario, UnknownControllerParameterIsAnError) {
+  try {
+    quick_run("hover_sea.yaml", {"control.MC_ROLRATE_P=1", "duration=0.1"}, "bad_param");
+    FAIL() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("MC_ROLLRATE_P"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Scenario, UnknownMixerNameListsTheAvailableOnes) {
+  try {
+    quick_run("hover_sea.yaml", {"actuation=swash", "duration=0.1"}, "bad_mixer");
+    FAIL() << "no error";
+  } catch (const std::exception& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("cea"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("sea"), std::string::npos) << msg;
+  }
+}
+
+TEST(Scenario, EveryBundledScenarioLoads) {
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios")) {
+    if (entry.path().extension() != ".yaml" || entry.path().filename() == "paper.yaml") continue;
+    EXPECT_NO_THROW(load_scenario(entry.path())) << entry.path();
+  }
+}
+
+}  // namespace
+}  // namespace hongsim
