@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "io/flight_log.h"
+#include "render/scenario_video.h"
 #include "sim/metrics.h"
 #include "sim/runner.h"
 #include "sim/scenario.h"
@@ -132,6 +133,34 @@ TEST(Scenario, EveryBundledScenarioLoads) {
     if (entry.path().extension() != ".yaml" || entry.path().filename() == "paper.yaml") continue;
     EXPECT_NO_THROW(load_scenario(entry.path())) << entry.path();
   }
+}
+
+}  // namespace
+}  // namespace hongsim
+
+namespace hongsim {
+namespace {
+
+// Issue 4: rendering never changes the physics - the log with and without --video is
+// identical, byte for byte.
+TEST(FlightVideo, LogIsIdenticalWithAndWithoutVideo) {
+  Scenario s = load_scenario(scenario_file("hover_sea.yaml"), {"duration=0.5"});
+  s.metrics.clear();
+  RunOptions o;
+  o.quiet = true;
+  o.plots = false;
+  o.out_dir = temp_dir("video_on");
+  render::ScenarioVideoOptions v;
+  v.video = o.out_dir / "hover.mp4";
+  v.width = 320;
+  v.height = 240;
+  render::ScenarioVideo video(s, v);
+  o.observer = video.observer();
+  const auto with_video = run_scenario(s, o).log_csv;
+  video.finish();
+  EXPECT_TRUE(std::filesystem::exists(v.video));
+  const auto without = quick_run("hover_sea.yaml", {"duration=0.5"}, "video_off").log_csv;
+  EXPECT_EQ(read(with_video), read(without));
 }
 
 }  // namespace
