@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "fsw/cyclic_throttle.h"
 #include "fsw/rate_timer.h"
@@ -155,6 +157,62 @@ __attribute__((noinline)) long step_mode(BenchCase& c, int mode, long n) {
   return skipped;
 }
 
+// What the next step depends on - MuJoCo 3's mjSTATE_INTEGRATION, for 2.2.2 (whose
+// eq_active lives in mjModel): time, qpos, qvel, act, qacc_warmstart, ctrl, qfrc_applied,
+// xfrc_applied, mocap pose and userdata (hongsim's effect state and inputs). Switching the
+// modes with it instead of three more mjData keeps the bench's memory that of one
+// simulation: each mjData carries ~14 MB of stack and buffer, which mj_copyData touches.
+class IntegrationState {
+ public:
+  void save(const mjModel* m, mjData* d) {
+    buf_.resize(size(m));
+    double* p = buf_.data();
+    *p++ = d->time;
+    for (const Field& f : fields(m)) p = std::copy(f.get(d), f.get(d) + f.n, p);
+  }
+  void restore(const mjModel* m, mjData* d) const {
+    const double* p = buf_.data();
+    d->time = *p++;
+    for (const Field& f : fields(m)) {
+      std::copy(p, p + f.n, f.get(d));
+      p += f.n;
+    }
+  }
+  // No motor torque and no applied force (the inputs the effects write).
+  void zero_inputs(const mjModel* m) {
+    double* p = buf_.data() + 1;
+    for (const Field& f : fields(m)) {
+      if (f.input) std::fill(p, p + f.n, 0.0);
+      p += f.n;
+    }
+  }
+
+ private:
+  struct Field {
+    double* (*get)(mjData*);
+    int n;
+    bool input;
+  };
+  static std::array<Field, 10> fields(const mjModel* m) {
+    return {{{[](mjData* d) { return d->qpos; }, m->nq, false},
+             {[](mjData* d) { return d->qvel; }, m->nv, false},
+             {[](mjData* d) { return d->act; }, m->na, false},
+             {[](mjData* d) { return d->qacc_warmstart; }, m->nv, false},
+             {[](mjData* d) { return d->ctrl; }, m->nu, true},
+             {[](mjData* d) { return d->qfrc_applied; }, m->nv, true},
+             {[](mjData* d) { return d->xfrc_applied; }, 6 * m->nbody, true},
+             {[](mjData* d) { return d->mocap_pos; }, 3 * m->nmocap, false},
+             {[](mjData* d) { return d->mocap_quat; }, 4 * m->nmocap, false},
+             {[](mjData* d) { return d->userdata; }, m->nuserdata, false}}};
+  }
+  static std::size_t size(const mjModel* m) {
+    std::size_t n = 1;
+    for (const Field& f : fields(m)) n += f.n;
+    return n;
+  }
+  std::vector<double> buf_;
+};
+
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -179,25 +237,20 @@ BenchResult bench_model(const std::string& model_name, const BenchOptions& o) {
   // One saved state per mode, all starting from the settled state.
   // effects_off and bare: the rotors keep the settled spin and coast; no motor torque
   // (ctrl) and no aerodynamic force (xfrc_applied) is left over from the effects.
-  DataPtr state[kModes];
+  IntegrationState state[kModes];
   for (int mode = 0; mode < kModes; ++mode) {
-    state[mode].reset(mj_makeData(m));
-    mjData* st = state[mode].get();
-    mj_copyData(st, m, s.data());
-    if (mode != static_cast<int>(Mode::kEffects)) {
-      mju_zero(st->ctrl, m->nu);
-      mju_zero(st->xfrc_applied, 6 * m->nbody);
-    }
+    state[mode].save(m, s.data());
+    if (mode != static_cast<int>(Mode::kEffects)) state[mode].zero_inputs(m);
   }
   struct Chunk { double wall_s, cpu_s; long skipped; };
   auto run_chunk = [&](int mode, long n) {
-    mj_copyData(s.data(), m, state[mode].get());
+    state[mode].restore(m, s.data());
     s.set_effects_on(mode != static_cast<int>(Mode::kEffectsOff));
     const double c0 = thread_cpu_s();
     const auto t0 = Clock::now();
     const long skipped = step_mode(*bc, mode, n);
     const Chunk c{seconds_since(t0), thread_cpu_s() - c0, skipped};
-    mj_copyData(state[mode].get(), m, s.data());
+    state[mode].save(m, s.data());
     return c;
   };
 
@@ -241,8 +294,11 @@ BenchResult bench_model(const std::string& model_name, const BenchOptions& o) {
   }
   for (int mode = 0; mode < kModes; ++mode) res[mode]->sim_s = res[mode]->steps * dt;
 
-  // Structure of the effects-mode state.
-  mj_copyData(s.data(), m, state[0].get());
+  // Structure of the effects-mode state (the derived quantities of its last step).
+  if (o.run_mode[0]) {
+    state[0].restore(m, s.data());
+    bc->step_effects();
+  }
   r.ngeom = m->ngeom;
   for (int g = 0; g < m->ngeom; ++g) r.ngeom_collidable += (m->geom_contype[g] || m->geom_conaffinity[g]) ? 1 : 0;
   r.nbody = m->nbody;
@@ -268,6 +324,9 @@ double peak_rss_mb() {
 
 std::vector<BenchResult> run_bench(const BenchOptions& o) {
   if (!(o.seconds > 0) && o.steps <= 0) throw std::runtime_error("bench: --seconds must be > 0");
+  for (const std::string& name : o.models)
+    if (name != "stand" && name != "hong_he")
+      throw std::runtime_error("bench: unknown model '" + name + "' (known: stand, hong_he)");
   std::vector<BenchResult> out;
   const double baseline = peak_rss_mb();
   for (const std::string& name : o.models) {
@@ -306,7 +365,7 @@ void print_bench_table(const std::vector<BenchResult>& results) {
 }
 
 void write_bench_json(const std::vector<BenchResult>& results, const BenchOptions& o,
-                      const std::filesystem::path& path) {
+                      const std::filesystem::path& path, const nlohmann::json& render) {
   nlohmann::json models = nlohmann::json::array();
   for (const BenchResult& r : results) {
     nlohmann::json j;
@@ -367,6 +426,7 @@ void write_bench_json(const std::vector<BenchResult>& results, const BenchOption
       {"effects_off_rtf", "hongsim Simulation::step with set_effects_on(false)"},
       {"overhead_ratio", "wall time per step, effects / bare"}};
   doc["build"] = {{"version", HONGSIM_VERSION}, {"mujoco", mj_versionString()}};
+  if (!render.is_null()) doc["render"] = render;
   io::write_json(path, doc);
 }
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <nlohmann/json.hpp>
 // `hongsim bench`: wall-clock cost of a physics step, single thread, on this machine.
 //
 // For each model three stepping modes run from one warm state, in the same process:
@@ -59,8 +60,9 @@ struct BenchResult {
 
 std::vector<BenchResult> run_bench(const BenchOptions& options);
 void print_bench_table(const std::vector<BenchResult>& results);
+// `render`: off-screen render throughput (render/render_bench.h), written as "render".
 void write_bench_json(const std::vector<BenchResult>& results, const BenchOptions& options,
-                      const std::filesystem::path& path);
+                      const std::filesystem::path& path, const nlohmann::json& render = nullptr);
 
 double peak_rss_mb();  // getrusage(RUSAGE_SELF).ru_maxrss in MiB
 

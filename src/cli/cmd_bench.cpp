@@ -4,6 +4,7 @@
 
 #include "bench/bench.h"
 #include "cli/commands.h"
+#include "render/render_bench.h"
 
 namespace hongsim::cli {
 
@@ -13,6 +14,7 @@ void add_bench_command(CLI::App& app) {
   struct Args {
     std::string out = "out/bench", models = "stand,hong_he", modes = "effects,effects_off,bare";
     BenchOptions o;
+    bool no_render = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--out", args->out, "output directory (bench.json)")->capture_default_str();
@@ -33,6 +35,7 @@ void add_bench_command(CLI::App& app) {
   cmd->add_flag("!--no-contact-gating", args->o.contact_gating,
                 "run MuJoCo's collision detection on every step (for comparison)");
   cmd->add_flag("--quiet", args->o.quiet, "no progress output");
+  cmd->add_flag("--no-render", args->no_render, "skip the off-screen render frames/s (640x480, 1280x720)");
   cmd->callback([args] {
     BenchOptions o = args->o;
     o.models.clear();
@@ -51,9 +54,19 @@ void add_bench_command(CLI::App& app) {
     }
     const auto results = run_bench(o);
     print_bench_table(results);
+    nlohmann::json render = nullptr;
+    if (!args->no_render) {
+      render = nlohmann::json::array();
+      for (const auto& r : render::bench_render_standard()) {
+        std::printf("render %dx%d: %.1f frames/s (%.1f ms CPU/frame, %s)\n", r.width, r.height, r.fps,
+                    r.cpu_ms_per_frame, r.gl_renderer.c_str());
+        render.push_back({{"width", r.width}, {"height", r.height}, {"frames_per_s", r.fps},
+                          {"cpu_ms_per_frame", r.cpu_ms_per_frame}, {"target_fps_640x480", 25}});
+      }
+    }
     std::filesystem::create_directories(args->out);
     const auto path = std::filesystem::path(args->out) / "bench.json";
-    write_bench_json(results, o, path);
+    write_bench_json(results, o, path, render);
     std::printf("bench: wrote %s\n", path.string().c_str());
   });
 }

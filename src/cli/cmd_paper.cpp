@@ -39,6 +39,9 @@ void add_paper_command(CLI::App& app) {
     std::mutex mutex;
     std::map<std::string, std::unique_ptr<render::ScenarioVideo>> videos;
     if (!a->video.video.empty()) {
+      // One scenario at a time: two OSMesa contexts rendering on two threads crashed in
+      // MuJoCo 2.2.2's renderer (its GL state is process-wide).
+      o.threads = 1;
       o.observer_for = [&](const Scenario& s) -> RunObserver {
         render::ScenarioVideoOptions v = a->video;
         v.strobe = a->video.video / (s.name + ".png");

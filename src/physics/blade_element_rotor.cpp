@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "physics/precise_atan2.h"
 #include "physics/rotor_ground_effect.h"
 #include "sim/params.h"
 
@@ -150,7 +151,7 @@ void BladeElementRotor::step(const mjModel* m, mjData* d, const StepContext& ctx
         const double uz = air_B[2] + w_B[1] * el.s_m - v_induced * n_B[2];
         const double speed = std::sqrt(uy * uy + uz * uz);
         if (speed < 1e-6) continue;
-        const double inflow_angle = std::atan2(-uz, -s * uy);
+        const double inflow_angle = precise_atan2(-uz, -s * uy);  // <= 2 ulp from std::atan2
         double alpha = el.pitch_rad - inflow_angle;
         if (alpha > M_PI) alpha -= 2 * M_PI;
         if (alpha < -M_PI) alpha += 2 * M_PI;

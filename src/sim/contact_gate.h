@@ -24,7 +24,8 @@
 // the state) also answer "possible".
 //
 // Everything is recomputed from the model on each call (geometry edits at run time are
-// seen); the set of collidable geoms is re-derived if contype/conaffinity change.
+// seen, provided geom_rbound still bounds the geom, as MuJoCo's own mid-phase also
+// assumes); the set of collidable geoms is re-derived if contype/conaffinity change.
 // No allocation per call unless the collidable set changes.
 #include <mujoco/mujoco.h>
 
