@@ -61,12 +61,9 @@ TEST(Divergence, NanInQvelStopsTheRunExpectsMujocoWarning) {
   expect_recovers_after_reset(sim);
 }
 
-// DISABLED: exposes a bug in the message. For QPOS/QVEL/QACC warnings MuJoCo 2.2.2 resets
-// mjData before hongsim sees the warning, so check_mujoco_warnings' "at t=" prints the
-// reset time (0.0001 s here) instead of the failure time (MuJoCo's own text says
-// "Time = 0.2000"). Fix: Simulation::step1 records d->time before mj_step1 and step2 passes
-// it to check_mujoco_warnings (src/sim/simulation.{h,cpp}, src/sim/mujoco_errors.{h,cpp}).
-TEST(Divergence, DISABLED_NanReportsTheTimeOfTheFailureExpectsMujocoWarning) {
+// For QPOS/QVEL/QACC warnings MuJoCo 2.2.2 resets mjData (time too) before hongsim sees the
+// warning; the message must still name the time of the failure, which Simulation keeps.
+TEST(Divergence, NanReportsTheTimeOfTheFailureExpectsMujocoWarning) {
   Simulation sim(load_model(bundled_model("test_stand.xml")), "divergence stand");
   spin_up(sim, 2000);  // t = 0.2 s
   sim.data()->qvel[find_rotors(sim.model()).at(0).spin_dof] = std::numeric_limits<double>::quiet_NaN();

@@ -67,7 +67,9 @@ void ScenarioVideo::on_step(const Simulation& sim, const FlightSoftware& fsw, do
     s.out = options_.strobe;
     s.instants = options_.strobe_instants;
     s.t_start = d->time - ft;
-    s.t_end = s.t_start + scenario_.duration_s;
+    // The last instant a little before the end, so that the final physics step (which may
+    // land a rounding error short of it) still captures it.
+    s.t_end = s.t_start + 0.98 * scenario_.duration_s;
     strobe_ = std::make_unique<StrobeRecorder>(m, s);
   }
   if (video_) {  // numbers only: the strings were set once
@@ -85,11 +87,18 @@ void ScenarioVideo::on_step(const Simulation& sim, const FlightSoftware& fsw, do
   }
   if (video_) video_->on_step(m, d);
   if (strobe_) strobe_->on_step(m, d);
+  // Finish on the last step, while the simulation's mjModel (which the recorders keep a
+  // pointer to) is still alive.
+  if (ft >= scenario_.duration_s - 0.5 * m->opt.timestep) finish();
 }
 
 void ScenarioVideo::finish() {
+  if (finished_) return;
+  finished_ = true;
   if (video_) video_->finish();
   if (strobe_) strobe_->finish();
+  video_.reset();
+  strobe_.reset();
 }
 
 }  // namespace hongsim::render

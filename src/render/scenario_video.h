@@ -30,7 +30,9 @@ class ScenarioVideo {
   ScenarioVideo(const Scenario& scenario, ScenarioVideoOptions options);
   ~ScenarioVideo();
   RunObserver observer();  // pass as RunOptions::observer
-  void finish();           // renames the finished files into place
+  // Renames the finished files into place; called by the observer on the run's last step
+  // (and harmless afterwards). A run that stopped early leaves no video behind.
+  void finish();
 
  private:
   void on_step(const Simulation& sim, const FlightSoftware& fsw, double flight_time);
@@ -38,6 +40,7 @@ class ScenarioVideo {
   ScenarioVideoOptions options_;
   std::unique_ptr<VideoRecorder> video_;
   std::unique_ptr<StrobeRecorder> strobe_;
+  bool finished_ = false;
 };
 
 }  // namespace hongsim::render

@@ -43,6 +43,10 @@ void install_mujoco_handlers() {
 }
 
 void check_mujoco_warnings(const mjData* d, const std::string& context) {
+  check_mujoco_warnings(d, context, d ? d->time : 0.0);
+}
+
+void check_mujoco_warnings(const mjData* d, const std::string& context, double time_s) {
   std::string message = g_pending_warning;
   if (d) {
     for (int i = 0; i < mjNWARNING; ++i) {
@@ -54,8 +58,9 @@ void check_mujoco_warnings(const mjData* d, const std::string& context) {
   }
   if (!message.empty()) {
     g_pending_warning.clear();
-    throw MujocoWarning(context + ": MuJoCo warning at t=" +
-                        std::to_string(d ? d->time : 0.0) + " s: " + message);
+    char t[32];
+    std::snprintf(t, sizeof t, "%.4f", time_s);
+    throw MujocoWarning(context + ": MuJoCo warning at t=" + t + " s: " + message);
   }
 }
 

@@ -24,6 +24,9 @@ void install_mujoco_handlers();
 // Throws MujocoWarning if MuJoCo issued any warning since the last call or if any
 // d->warning counter is non-zero. `context` names the run for the message.
 void check_mujoco_warnings(const mjData* d, const std::string& context);
+// The same, naming `time_s` as the time of the failure: MuJoCo resets mjData (time too)
+// before it reports an unstable state, so the caller remembers the step's start time.
+void check_mujoco_warnings(const mjData* d, const std::string& context, double time_s);
 
 // Forgets warnings recorded so far (for tests that provoke one on purpose).
 void clear_mujoco_warnings(mjData* d);

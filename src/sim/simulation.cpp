@@ -50,6 +50,7 @@ void Simulation::reset() {
 }
 
 void Simulation::step1() {
+  step_start_time_ = data_->time;
   mjModel* m = model_.get();
   collision_skipped_ = gating_on_ && gate_.contacts_impossible(m, data_.get());
   if (!collision_skipped_) {
@@ -71,7 +72,7 @@ void Simulation::apply_effects() {
 
 void Simulation::step2() {
   mj_step2(model_.get(), data_.get());
-  check_mujoco_warnings(data_.get(), name_);
+  check_mujoco_warnings(data_.get(), name_, step_start_time_);
 }
 
 }  // namespace hongsim

@@ -79,6 +79,7 @@ class Simulation {
   int n_elevons_ = 0;
   int servo_slot_ = 0;
   bool effects_on_ = true;
+  double step_start_time_ = 0;  // named in divergence messages (MuJoCo resets d->time)
   bool gating_on_ = true;
   bool collision_skipped_ = false;
 };
