@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 #include <map>
 #include <mutex>
@@ -145,15 +146,22 @@ PaperResult run_paper_suite(const PaperOptions& o) {
     ro.out_dir = o.out_dir / scenarios[i].name;
     ro.quiet = true;
     if (o.observer_for) ro.observer = o.observer_for(scenarios[i]);
-    result.runs[i] = run_scenario(scenarios[i], ro);
-    if (o.on_run_finished) o.on_run_finished(scenarios[i]);
+    // A run that fails (e.g. diverges) is reported, not fatal: the others still count.
+    try {
+      result.runs[i] = run_scenario(scenarios[i], ro);
+      if (o.on_run_finished) o.on_run_finished(scenarios[i]);
+    } catch (const std::exception& e) {
+      result.runs[i].name = scenarios[i].name;
+      result.runs[i].error = e.what();
+      std::fprintf(stderr, "hongsim paper: %s\n", e.what());
+    }
     progress.advance();
   });
 
   std::map<std::string, const RunResult*> by_file;
   for (std::size_t i = 0; i < files.size(); ++i) by_file[files[i].string()] = &result.runs[i];
   auto value = [&](const std::filesystem::path& f, const std::string& metric) -> std::optional<double> {
-    if (f.empty()) return std::nullopt;
+    if (f.empty() || !by_file.at(f.string())->error.empty()) return std::nullopt;
     for (const auto& m : by_file.at(f.string())->metrics)
       if (m.id == metric) return m.value;
     throw std::runtime_error("paper: scenario " + f.string() + " has no metric '" + metric + "'");
@@ -170,12 +178,17 @@ PaperResult run_paper_suite(const PaperOptions& o) {
                            {"direction_matches", c.direction_matches ? nlohmann::json(*c.direction_matches)
                                                                      : nlohmann::json(nullptr)}});
   }
-  nlohmann::json saturation;
-  for (const auto& r : result.runs) saturation[r.name] = r.elevon_saturated_fraction;
-  io::write_json(o.out_dir / "paper.json", {{"comparisons", comparisons}, {"elevon_saturated_fraction", saturation}});
+  nlohmann::json saturation, failures = nlohmann::json::object();
+  for (const auto& r : result.runs) {
+    saturation[r.name] = r.elevon_saturated_fraction;
+    if (!r.error.empty()) failures[r.name] = r.error;
+  }
+  io::write_json(o.out_dir / "paper.json",
+                 {{"comparisons", comparisons}, {"elevon_saturated_fraction", saturation}, {"failed_runs", failures}});
 
   std::map<std::string, io::FlightLog> logs;
-  for (const auto& r : result.runs) logs.emplace(r.name, io::read_flight_log(r.log_csv));
+  for (const auto& r : result.runs)
+    if (r.error.empty()) logs.emplace(r.name, io::read_flight_log(r.log_csv));
   write_figures(o.out_dir, logs);
 
   std::ostringstream md;
@@ -194,7 +207,9 @@ PaperResult run_paper_suite(const PaperOptions& o) {
   }
   md << "\n" << matches << " of " << counted << " SEA/CEA comparisons go the paper's way.\n\n"
      << "## Elevon saturation (the paper's explanation, measured)\n\n| run | share of time with an elevon at its limit |\n|---|---|\n";
-  for (const auto& r : result.runs) md << "| " << r.name << " | " << fmt(100 * r.elevon_saturated_fraction, 1) << " % |\n";
+  for (const auto& r : result.runs)
+    md << "| " << r.name << " | "
+       << (r.error.empty() ? fmt(100 * r.elevon_saturated_fraction, 1) + " %" : "failed: " + r.error) << " |\n";
   md << "\n## Figures\n\n";
   for (const char* f : {"takeoff_att_pitch_error", "takeoff_pos_x_error", "takeoff_pos_pitch_error",
                         "figure8_top_view", "figure8_position_error_box", "figure8_yaw_error_box",

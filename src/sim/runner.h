@@ -34,6 +34,7 @@ struct RunResult {
   double flight_time_s = 0;
   double elevon_saturated_fraction = 0;   // share of log rows with an elevon at its limit
   std::filesystem::path log_csv;
+  std::string error;  // set by callers that keep going after a failed run (paper suite)
 };
 
 // Throws std::runtime_error on bad input or divergence (after writing what it could).
