@@ -2,7 +2,6 @@
 // motors as in the SEA; pitch (symmetric deflection) and yaw (differential deflection) both
 // by the elevons, pitch kept over yaw at the deflection limit. The math and the saturation
 // handling are shared with the SEA plugin (plugins/common/mixer.h).
-#include <cmath>
 
 #include "common/plugin_glue.h"
 #include "fsw/plugin_abi.h"
@@ -12,7 +11,6 @@ namespace {
 using hongsim::mixer::ConfigReader;
 using hongsim::mixer::MixerParams;
 
-constexpr double kDeg = M_PI / 180.0;
 
 const char* const kConfigKeys[] = {
     "K_t",                   // N per unit throttle, thrust model slope near hover
@@ -27,18 +25,10 @@ const char* const kConfigKeys[] = {
 };
 
 MixerParams parse(ConfigReader& r) {
-  MixerParams p;
-  p.effectiveness.K_t = r.positive("K_t", 1e3, "N per unit throttle");
-  p.C0 = r.number("C0", 0.0, 0.95, false, "throttle");
-  p.effectiveness.L = r.positive("L", 5.0, "m");
+  MixerParams p = hongsim::mixer::parse_common(r);
   p.effectiveness.K_a = 0.0;  // no swashplateless pitch
-  p.effectiveness.K_e = r.positive("K_e", 1e3, "N m per rad");
   p.effectiveness.K_ep = r.positive("K_e_pitch", 1e3, "N m per rad");
-  p.elevon_max_rad = r.positive("elevon_max_deg", 90.0, "deg") * kDeg;
-  p.V_nominal = r.positive("V_nominal", 100.0, "V");
   p.battery_comp_amplitude = false;
-  p.battery_comp_nominal = r.flag("battery_comp_nominal");
-  p.battery_comp_max = r.number("battery_comp_max", 1.0, 2.0, false, "factor");
   return p;
 }
 

@@ -61,6 +61,22 @@ class ConfigReader {
   bool ok_ = true;
 };
 
+// The keys both mixers share: the thrust model, the rotor arm, the yaw effectiveness of the
+// elevons, their limit and the battery compensation of the nominal throttle.
+inline MixerParams parse_common(ConfigReader& r) {
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  MixerParams p;
+  p.effectiveness.K_t = r.positive("K_t", 1e3, "N per unit throttle");
+  p.C0 = r.number("C0", 0.0, 0.95, false, "throttle");
+  p.effectiveness.L = r.positive("L", 5.0, "m");
+  p.effectiveness.K_e = r.positive("K_e", 1e3, "N m per rad");
+  p.elevon_max_rad = r.positive("elevon_max_deg", 90.0, "deg") * kDeg;
+  p.V_nominal = r.positive("V_nominal", 100.0, "V");
+  p.battery_comp_nominal = r.flag("battery_comp_nominal");
+  p.battery_comp_max = r.number("battery_comp_max", 1.0, 2.0, false, "factor");
+  return p;
+}
+
 // create(): parse(ConfigReader&) -> MixerParams.
 template <class Parse>
 void* create_mixer(const hsConfig* config, const char* plugin, Parse parse) noexcept {

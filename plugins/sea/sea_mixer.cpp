@@ -32,21 +32,13 @@ const char* const kConfigKeys[] = {
 };
 
 MixerParams parse(ConfigReader& r) {
-  MixerParams p;
-  p.effectiveness.K_t = r.positive("K_t", 1e3, "N per unit throttle");
-  p.C0 = r.number("C0", 0.0, 0.95, false, "throttle");
-  p.effectiveness.L = r.positive("L", 5.0, "m");
+  MixerParams p = hongsim::mixer::parse_common(r);
   p.effectiveness.K_a = r.positive("K_a", 1e3, "N m per unit amplitude");
   p.gamma0_rad = r.number("gamma0_deg", -360.0, 360.0, false, "deg") * kDeg;
   p.A_max = r.positive("A_max", 0.5, "throttle");
   p.A_deadzone = r.number("A_deadzone", 0.0, 0.1, false, "throttle");
-  p.effectiveness.K_e = r.positive("K_e", 1e3, "N m per rad");
   p.effectiveness.K_ep = 0.0;  // paper eq. (1); delta_1 = delta_2 cancels it anyway
-  p.elevon_max_rad = r.positive("elevon_max_deg", 90.0, "deg") * kDeg;
-  p.V_nominal = r.positive("V_nominal", 100.0, "V");
   p.battery_comp_amplitude = r.flag("battery_comp_amplitude");
-  p.battery_comp_nominal = r.flag("battery_comp_nominal");
-  p.battery_comp_max = r.number("battery_comp_max", 1.0, 2.0, false, "factor");
   if (r.ok() && p.A_deadzone >= p.A_max) r.fail("A_deadzone must be below A_max");
   return p;
 }
