@@ -101,7 +101,7 @@ TEST(ContactGating, AnswersForTheBundledPoses) {
   mjData* d = data.get();
   ContactGate gate(m);
   EXPECT_TRUE(gate.supported());
-  EXPECT_EQ(gate.n_pairs(), 8);  // 4 feet x (floor, pedestal)
+  EXPECT_EQ(gate.n_pairs(), 12);  // 4 feet x (floor, 2 pedestal rails)
   // Standing on the floor and on the pedestal, sunk 0.1 mm: contact possible (and MuJoCo
   // finds it).
   const int qz = m->jnt_qposadr[m->body_jntadr[require_id(m, mjOBJ_BODY, "airframe")]] + 2;

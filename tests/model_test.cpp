@@ -178,7 +178,7 @@ TEST(Model, HongHeWeighsTheAircraftsMass) {
 }
 
 TEST(Model, OnlyTheLandingGearTouchesTheWorld) {
-  const std::set<std::string> allowed{"gear1", "gear2", "gear3", "gear4", "floor", "pedestal"};
+  const std::set<std::string> allowed{"gear1", "gear2", "gear3", "gear4", "floor", "pedestal", "pedestal_2"};
   for (auto& lm : both_models()) {
     const mjModel* m = lm.model.get();
     std::set<std::string> colliding;

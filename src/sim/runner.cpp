@@ -52,10 +52,10 @@ Placement place_vehicle(Simulation& sim, const Scenario& s) {
   const Eigen::Quaterniond q = start_attitude_W(s.start_yaw_deg);
   double p[3] = {s.start_position_W[0], s.start_position_W[1], m->qpos0[qadr + 2]};
   if (s.start == "pedestal") {
-    const int ped = require_id(m, mjOBJ_GEOM, "pedestal");
-    p[0] = m->geom_pos[3 * ped];
-    p[1] = m->geom_pos[3 * ped + 1];
-    p[2] += m->geom_pos[3 * ped + 2] + m->geom_size[3 * ped + 2];
+    const int top = require_id(m, mjOBJ_SITE, "pedestal_top");
+    p[0] = m->site_pos[3 * top];
+    p[1] = m->site_pos[3 * top + 1];
+    p[2] += m->site_pos[3 * top + 2];
   } else if (s.start == "air") {
     p[2] = s.start_position_W[2];
   }
