@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "support/scratch_dir.h"
 
 namespace fs = std::filesystem;
 using hongsim::io::AtomicOutputFile;
@@ -16,27 +17,8 @@ using hongsim::io::write_file_atomically;
 
 namespace {
 
-// A fresh directory per test, removed afterwards.
-struct ScratchDir {
-  fs::path path;
-  explicit ScratchDir(const std::string& name)
-      : path(fs::temp_directory_path() /
-             ("hongsim_io_atomic_" + std::to_string(::getpid()) + "_" + name)) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using hongsim::testing_support::ScratchDir;
+using hongsim::testing_support::slurp;
 
 std::vector<std::string> entries(const fs::path& dir) {
   std::vector<std::string> names;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "support/alloc_counter.h"
+#include "support/scratch_dir.h"
 
 namespace fs = std::filesystem;
 using hongsim::io::CsvLogWriter;
@@ -29,19 +30,8 @@ using hongsim::io::require_columns;
 
 namespace {
 
-struct ScratchDir {
-  fs::path path;
-  explicit ScratchDir(const std::string& name)
-      : path(fs::temp_directory_path() /
-             ("hongsim_io_log_" + std::to_string(::getpid()) + "_" + name)) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
+using hongsim::testing_support::ScratchDir;
+using hongsim::testing_support::slurp;
 
 void write_text(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "support/scratch_dir.h"
 
 namespace fs = std::filesystem;
 using hongsim::io::box_stats;
@@ -25,19 +26,8 @@ using hongsim::io::Series;
 
 namespace {
 
-struct ScratchDir {
-  fs::path path;
-  explicit ScratchDir(const std::string& name)
-      : path(fs::temp_directory_path() /
-             ("hongsim_io_plot_" + std::to_string(::getpid()) + "_" + name)) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
+using hongsim::testing_support::ScratchDir;
+using hongsim::testing_support::slurp;
 
 struct PngSize {
   std::uint32_t width = 0, height = 0;
