@@ -6,11 +6,12 @@
   <custom>
     <!-- ================= wing_aero: strip theory ================= -->
     <numeric name="wing_aero.enabled" data="1"/>
-    <!-- Strip evaluation rate: 2 kHz = every 5th physics step at dt 1e-4, forces held between.
-         The airframe's aerodynamic time scales (chord/speed >= 20 ms, servo slews 20-40 ms,
-         slipstream following the inflow dynamics) are > 40 steps of it; 2x the 1 kHz mixer.
-         tests/physics_wing_aero_test.cpp checks it against evaluating every step. -->
-    <numeric name="wing_aero.update_hz" data="2000"/>
+    <!-- Strip evaluation rate: 1 kHz = every 10th physics step at dt 1e-4, forces held between,
+         the rate of the mixer and rate loop that act on them. The airframe's aerodynamic time
+         scales (chord/speed >= 20 ms, servo slews 20-40 ms, slipstream following the Pitt-Peters
+         inflow, time constant ~ 10 ms) are >= 10 updates. It is 6-7 % of the step cost at
+         2 kHz. tests/physics_wing_aero_test.cpp checks it against evaluating every step. -->
+    <numeric name="wing_aero.update_hz" data="1000"/>
     <!-- Flap carry-over: angle-of-attack shift per radian of elevon deflection on the wing
          strips ahead of an elevon (times their span overlap). Thin-airfoil (Glauert) plain-flap
          effectiveness for cf/c = 0.06/0.28 = 0.21: tau = 1 - (theta_f - sin theta_f)/pi = 0.57,

@@ -69,10 +69,11 @@ class HongHeCase final : public BenchCase {
     for (const RotorRef& r : find_rotors(s.model())) s.data()->qvel[r.spin_dof] = kInitialSpinRadS;
     for (int i = 0; i < s.n_rotors(); ++i) s.set_throttle(i, o.throttle);
     for (int j = 0; j < s.n_elevons(); ++j) s.set_servo(j, 0.0);
-    char text[256];
+    s.set_acc_sensor_rate(imu_params_from_model(s.model()).rate_hz);  // as in flight (runner)
+    char text[320];
     std::snprintf(text, sizeof text,
                   "held by weld 'hold' at z = 1 m, quat (0 1 0 0); both rotors at constant throttle %.3f "
-                  "from %.0f rad/s, settled %.2f s; servos at 0; no flight software",
+                  "from %.0f rad/s, settled %.2f s; servos at 0; accelerometer at the IMU rate; no flight software",
                   o.throttle, kInitialSpinRadS, o.settle_s);
     driver_ = text;
   }

@@ -1,5 +1,7 @@
 #include "sim/runner.h"
 
+#include "sensors/sensor_config.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +17,7 @@
 #include "physics/blade_element_rotor.h"
 #include "physics/powertrain.h"
 #include "physics/servo_effect.h"
+#include "sensors/sensor_config.h"
 #include "sim/fan_wind.h"
 #include "sim/hold_weld.h"
 #include "sim/model.h"
@@ -192,6 +195,9 @@ RunResult run_scenario(const Scenario& s, const RunOptions& o) {
   // spin-up (trajectory time < 0 holds the first setpoint) so rotors, encoders and filters
   // are settled at release; on the ground it starts at t0 with the motors off before.
   fsw.reset(t0);
+  // Nothing but the IMU (1 kHz) reads the accelerometer; the log's acceleration columns
+  // show the latest IMU-tick value.
+  sim.set_acc_sensor_rate(imu_params_from_model(m).rate_hz);
 
   io::CsvLogWriter log(o.out_dir / "log.csv", io::flight_log_columns(kExtraColumns));
   std::vector<double> row(log.column_count());

@@ -1,5 +1,10 @@
 #include "sim/simulation.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
 #include "physics/blade_element_rotor.h"
 #include "physics/ground_pitch_disturbance.h"
 #include "physics/powertrain.h"
@@ -38,6 +43,8 @@ Simulation::Simulation(ModelPtr model, std::string name)
     effects_.push_back(std::make_unique<GroundPitchDisturbance>(m, layout_, rotor_aero_));
   layout_.check_fits(m);
   data_.reset(mj_makeData(m));
+  saved_xfrc_.assign(6 * m->nbody, 0.0);
+  saved_qfrc_.assign(m->nv, 0.0);
   reset();
 }
 
@@ -70,9 +77,51 @@ void Simulation::apply_effects() {
   for (const auto& e : effects_) e->step(model_.get(), d, ctx_);
 }
 
+void Simulation::set_acc_sensor_rate(double rate_hz) {
+  if (!(rate_hz >= 0 && std::isfinite(rate_hz)))
+    throw std::invalid_argument(name_ + ": acc sensor rate must be a finite rate >= 0 Hz");
+  acc_sensor_rate_hz_ = rate_hz;
+}
+
+bool Simulation::acc_sensors_due() const {
+  if (acc_sensor_rate_hz_ <= 0) return true;
+  // A RateTimer host fires on the first step at or after each tick and reads what the
+  // previous step2 computed: evaluate when a tick lies in (t, t + dt]. Ticks in integer
+  // nanoseconds as RateTimer computes them, so both agree on every tick. Stateless: the
+  // answer depends on d->time only, which keeps the state in mjData.
+  const double t = data_->time;
+  const auto a_ns = static_cast<std::int64_t>(std::llround(t * 1e9));
+  const auto b_ns = static_cast<std::int64_t>(std::llround((t + model_->opt.timestep) * 1e9));
+  const auto k = static_cast<std::int64_t>(std::floor(b_ns * 1e-9 * acc_sensor_rate_hz_));
+  for (std::int64_t j = k - 1; j <= k + 1; ++j) {
+    const auto tick_ns = static_cast<std::int64_t>(std::llround(j * 1e9 / acc_sensor_rate_hz_));
+    if (tick_ns > a_ns && tick_ns <= b_ns) return true;
+  }
+  return false;
+}
+
 void Simulation::step2() {
-  mj_step2(model_.get(), data_.get());
-  check_mujoco_warnings(data_.get(), name_, step_start_time_);
+  mjModel* m = model_.get();
+  mjData* d = data_.get();
+  // mj_step2 of MuJoCo 2.2.2 (engine_forward.c) step by step, with two changes: the body
+  // wrenches reach the generalized forces through WrenchFold instead of MuJoCo's
+  // per-body mj_applyFT, and the acceleration-stage sensors run only when due. For the
+  // dynamics xfrc_applied is folded into qfrc_applied; both are restored before the
+  // sensors (the load cell's cfrc_ext includes xfrc_applied) so hosts see them unchanged.
+  const int nv = m->nv, nx = 6 * m->nbody;
+  std::copy(d->xfrc_applied, d->xfrc_applied + nx, saved_xfrc_.begin());
+  std::copy(d->qfrc_applied, d->qfrc_applied + nv, saved_qfrc_.begin());
+  fold_.apply(m, d, saved_xfrc_.data(), d->qfrc_applied);
+  mju_zero(d->xfrc_applied, nx);
+  mj_fwdActuation(m, d);
+  mj_fwdAcceleration(m, d);
+  mj_fwdConstraint(m, d);
+  std::copy(saved_xfrc_.begin(), saved_xfrc_.end(), d->xfrc_applied);
+  std::copy(saved_qfrc_.begin(), saved_qfrc_.end(), d->qfrc_applied);
+  if (acc_sensors_due()) mj_sensorAcc(m, d);
+  mj_checkAcc(m, d);
+  mj_Euler(m, d);
+  check_mujoco_warnings(d, name_, step_start_time_);
 }
 
 }  // namespace hongsim

@@ -15,6 +15,7 @@
 #include "sim/environment.h"
 #include "sim/model.h"
 #include "sim/state_layout.h"
+#include "sim/wrench_fold.h"
 
 namespace hongsim {
 
@@ -47,6 +48,13 @@ class Simulation {
   // contact is geometrically possible. Exact (same trajectory bit for bit); on by default.
   void set_contact_gating(bool on) { gating_on_ = on; }
   bool collision_skipped() const { return collision_skipped_; }  // by the last step1
+  // Acceleration-stage sensors (accelerometer, force, torque) cost a full RNE pass
+  // (mj_rnePostConstraint). A host that samples them at a fixed rate (the IMU at 1 kHz)
+  // sets that rate: mj_step2 then evaluates them only on the step before each tick, so the
+  // sample the host reads at the tick is exactly the every-step value; between ticks they
+  // hold the last one. 0 (default): every step, as the stand's load cell needs. (mj_forward
+  // and mj_step, used outside the step loop, still evaluate them.)
+  void set_acc_sensor_rate(double rate_hz);
 
   void set_wind(const WindField* wind) { ctx_.wind = wind ? wind : &still_air_; }
   int n_rotors() const { return n_rotors_; }
@@ -82,6 +90,10 @@ class Simulation {
   double step_start_time_ = 0;  // named in divergence messages (MuJoCo resets d->time)
   bool gating_on_ = true;
   bool collision_skipped_ = false;
+  double acc_sensor_rate_hz_ = 0;
+  WrenchFold fold_{model_.get()};
+  std::vector<double> saved_xfrc_, saved_qfrc_;  // step2's scratch, sized once
+  bool acc_sensors_due() const;
 };
 
 }  // namespace hongsim
