@@ -114,6 +114,16 @@
     <!-- Inflow ahead of the disc (canard) applied up to 1.5 R upstream (faded from 0.75 R):
          the law gives 0.4 v_i at 0.75 R and 0.17 v_i at 1.5 R. -->
     <numeric name="propwash.upstream_extent" data="1.5"/>
+    <!-- Jet-boundary relief: a wing panel immersed in a round slipstream whose diameter is
+         comparable to its chord carries well under the strip (2-D) lift for a flow angle
+         inside the slipstream (cross flow, the vehicle's own motion), since the pressure is
+         relieved at the jet boundary (Koning 1935; Rethorst 1958 jet-wing theory; Jameson,
+         NASA CR-1632, 1970). Estimate: Helmbold lift slope of the immersed panel, AR = slipstream
+         width / chord ~ 0.30/0.22 = 1.4: 2.0/rad against the strips' 4.0/rad: 0.5. Applied to
+         the flow angle's share only (cl = eta cl(a + shift) + (1 - eta) cl(shift)), so the
+         elevons' flap carry-over and K_e keep their calibration (the same relief would lower
+         them as well: an open question). Wing and canard strips, immersed part. -->
+    <numeric name="propwash.jet_lift_factor" data="0.5"/>
 
     <!-- ================= elevon_ground_effect ================= -->
     <!-- k(h) = 1 - k exp(-(h/D)/h0) on the slipstream dynamic pressure at the elevons,
@@ -131,12 +141,17 @@
     <numeric name="elevon_ground_effect.k" data="0.9"/>
     <numeric name="elevon_ground_effect.h0" data="0.29"/>
 
-    <!-- ================= ground_pitch_disturbance (off: weakly justified) ================= -->
-    <!-- tau_y = T D (moment_coeff + stiffness_coeff theta) exp(-(h/D)/h0). Estimate only: a
-         1 % T D moment (0.08 N m at hover thrust) = the wall-jet/fountain reaction shifted
-         fore-aft by 4 mm, the order of the pod's payload asymmetry (battery on +x, computer on
-         -x); stiffness sign unknown, 0. Decays with the same height as the elevon loss. -->
-    <numeric name="ground_pitch_disturbance.enabled" data="0"/>
+    <!-- ================= ground_pitch_disturbance ================= -->
+    <!-- tau_y = T D (moment_coeff + stiffness_coeff theta) exp(-(h/D)/h0). Order-of-magnitude
+         estimate, on since session 2: near the floor twin-jet VTOLs feel wall-jet suck-down
+         and fountain loads of a few % of the thrust (Kuhn 1959, NASA Memo 1-4-59L); on Hong He
+         the fountain between the rotors rises against a pod whose faces differ (battery on +x,
+         computer on -x). 1 % T D (0.08 N m at hover thrust) = a 5 % T fountain load 7.6 cm off
+         the centre of mass, or the whole thrust reaction shifted 4 mm. Stiffness sign unknown,
+         0. Decays with the same height as the elevon loss; gone on the pedestal (h/D ~ 0.9).
+         Without it the CEA take-off pitch error is 2.0x the pedestal case and 2.9x SEA's (with
+         it 4x and 3x): docs/flight.md, take-off. -->
+    <numeric name="ground_pitch_disturbance.enabled" data="1"/>
     <numeric name="ground_pitch_disturbance.moment_coeff" data="0.01"/>
     <numeric name="ground_pitch_disturbance.stiffness_coeff" data="0"/>
     <numeric name="ground_pitch_disturbance.h0" data="0.29"/>

@@ -262,6 +262,21 @@
     <jointpos name="elevon2_angle" joint="elevon2_hinge"/>
   </sensor>
 
+  <custom>
+    <!-- ================= com_offset: residual balance error (physics/com_offset.h) =========
+         The geoms put the centre of mass on the body origin, the battery being the trim. The
+         real aircraft is balanced by sliding the 0.40 kg pack on its strap and checking by
+         hand; estimate of what remains along body x (normal to the wing, the pitch lever):
+         strap position +-5 mm (pack 18 % of the mass: +-0.9 mm), LiDAR/computer mounting and
+         cable routing +-1 mm, foam-wing thickness asymmetry +-0.5 mm: 1.4 mm RSS, 2 mm taken
+         (~1.5 sigma; 0.044 N m of gravity moment in hover, 7 % of the elevons' 0.67 N m).
+         Sign (-x, towards the computer's face) chosen so that the pitch error of a ground
+         take-off has the sign of the paper's Fig. 7; the magnitude is not fitted. The flight
+         controller does not know it: its integrators trim it in flight. -->
+    <numeric name="com_offset.enabled" data="1"/>
+    <numeric name="com_offset.offset_B_m" data="-0.002 0 0"/>
+  </custom>
+
   <keyframe>
     <!-- qpos: airframe_free (7), rotor1_spin, rotor1_blade1/2_hinge, rotor2_spin,
          rotor2_blade1/2_hinge, elevon1_hinge, elevon2_hinge. -->

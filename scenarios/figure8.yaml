@@ -3,7 +3,9 @@
 # 15.35 cm, max 38.91 vs 40.64 cm; yaw error median 19.5 vs 27.1 deg, max 87.9 vs 119.3 deg.
 experiment: figure8
 control_mode: position
-start: {on: air, position: [0, 0, 1.2], yaw_deg: 90}
+# Facing along the path's first tangent (heading 45 deg), so the yaw-along-velocity
+# setpoint does not jump 45 deg when the trajectory starts.
+start: {on: air, position: [0, 0, 1.2], yaw_deg: 45}
 duration: 30
 control:
   MPC_YAW_MODE: 3

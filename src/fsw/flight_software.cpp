@@ -131,6 +131,7 @@ void FlightSoftware::run_position(double t) {
   sp.v_N = setpoint_.v_N;
   sp.a_N = setpoint_.a_N;
   sp.yaw = setpoint_.yaw;
+  sp.yawspeed = setpoint_.yawspeed;
   position_.set_state(state);
   position_.set_setpoint(sp);
   position_.update(1.0 / config_.position_rate_hz);

@@ -104,7 +104,14 @@ TrajectorySetpoint Trajectory::at(double t) const {
       sp.pitch = target * std::clamp((t - spec_.start_s) / ramp, 0.0, 1.0);
     }
   }
-  if (spec_.yaw_along_velocity && sp.v_N.head<2>().norm() > 0.2) sp.yaw = std::atan2(sp.v_N.y(), sp.v_N.x());
+  if (spec_.yaw_along_velocity && sp.v_N.head<2>().norm() > 0.2) {
+    // Heading of the horizontal velocity and its rate (PX4 trajectory_setpoint.yawspeed),
+    // d/dt atan2(v_y, v_x) = (v_x a_y - v_y a_x) / |v|^2: without the feed-forward the yaw
+    // loop trails a setpoint that turns at up to ~3 rad/s in the figure of eight.
+    const double vx = sp.v_N.x(), vy = sp.v_N.y();
+    sp.yaw = std::atan2(vy, vx);
+    sp.yawspeed = (vx * sp.a_N.y() - vy * sp.a_N.x()) / (vx * vx + vy * vy);
+  }
   return sp;
 }
 

@@ -14,6 +14,7 @@ namespace hongsim {
 struct TrajectorySetpoint {
   Eigen::Vector3d p_N{0, 0, 0}, v_N{0, 0, 0}, a_N{0, 0, 0};  // NED, m, m/s, m/s^2
   double yaw = 0;                 // rad (NED heading of body x)
+  double yawspeed = 0;            // rad/s, yaw-rate feed-forward (about NED down)
   bool attitude_mode = false;     // true: use roll/pitch/yaw + manual_throttle, no position loop
   double roll = 0, pitch = 0;     // rad, attitude setpoints (attitude mode / transition)
   double manual_throttle = 0;     // 0..1 of hover-normalised collective (attitude mode)

@@ -1,5 +1,5 @@
 #pragma once
-// Effect "ground_pitch_disturbance" (off by default: weakly justified, for the gap workflow).
+// Effect "ground_pitch_disturbance" (an order-of-magnitude estimate; see mjcf/airframe_aero.xml).
 // Standing on its gear, the aircraft's slipstreams hit the floor 5 cm below the elevons and
 // spread as wall jets, with a fountain between the two rotors rising against the fuselage
 // (the jet-VTOL "suck-down"/fountain flows, e.g. Kuhn 1959, NASA Memo 1-4-59L). Any fore-aft

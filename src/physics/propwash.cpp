@@ -36,6 +36,7 @@ PropwashParams PropwashParams::from_model(const mjModel* m) {
   p.swirl_core_ratio = param(m, "propwash.swirl_core_ratio");
   p.wake_skew = param(m, "propwash.wake_skew");
   p.upstream_extent = param(m, "propwash.upstream_extent");
+  p.jet_lift_factor = param(m, "propwash.jet_lift_factor");
   return p;
 }
 

@@ -52,6 +52,7 @@ struct PropwashParams {
   double swirl_core_ratio = 0.2;
   double wake_skew = 1.0;
   double upstream_extent = 1.5;
+  double jet_lift_factor = 1.0;  // share of the flow-angle lift on immersed wing/canard strips
   static PropwashParams from_model(const mjModel* m);
 };
 

@@ -57,8 +57,8 @@ void check_geom(const mjModel* m, const char* geom, const std::string& what, dou
 // Force of one strip for relative air velocity u (world), 1/2 rho S folded into h; x_cp =
 // centre of pressure, fraction of the chord from the leading edge.
 inline void strip_force(const AirfoilPolarTable& polar, const CentreOfPressureTable& cop, double half_rho_area,
-                        const double u[3], const double c[3], const double n[3], double alpha_shift, double f[3],
-                        double* x_cp) {
+                        const double u[3], const double c[3], const double n[3], double alpha_shift,
+                        double flow_lift_factor, double f[3], double* x_cp) {
   const double uc = dot3(u, c), un = dot3(u, n);
   const double v2 = uc * uc + un * un;
   if (v2 < 1e-12) {
@@ -69,7 +69,9 @@ inline void strip_force(const AirfoilPolarTable& polar, const CentreOfPressureTa
   double alpha = fast_atan2(-un, uc) + alpha_shift;
   if (alpha > M_PI) alpha -= 2 * M_PI;
   if (alpha < -M_PI) alpha += 2 * M_PI;
-  const LiftDrag ld = polar(alpha);
+  LiftDrag ld = polar(alpha);
+  // Only the flow angle's share of the lift scaled: cl = eta cl(a + shift) + (1 - eta) cl(shift).
+  if (flow_lift_factor != 1.0) ld.cl = flow_lift_factor * ld.cl + (1 - flow_lift_factor) * polar(alpha_shift).cl;
   *x_cp = cop(alpha);
   const double k = half_rho_area * std::sqrt(v2);
   // Lift along (un c - uc n)/|u|, drag along (uc c + un n)/|u|.
@@ -353,7 +355,9 @@ void WingAero::step(const mjModel* m, mjData* d, const StepContext& ctx) const {
       double u_part[3] = {u_W[0], u_W[1], u_W[2]};
       if (part == 0) mju_addTo3(u_part, dv_W);
       double f[3], x_cp;
-      strip_force(surf.polar, surf.cop, h * share, u_part, c_W, n_W, part == 0 ? shift_in : shift_out, f, &x_cp);
+      const double lift_factor = part == 0 && st.elevon < 0 ? propwash_.jet_lift_factor : 1.0;
+      strip_force(surf.polar, surf.cop, h * share, u_part, c_W, n_W, part == 0 ? shift_in : shift_out, lift_factor, f,
+                  &x_cp);
       const double off = (x_cp - 0.25) * st.chord_m;
       const double pc[3] = {p_W[0] + off * c_W[0], p_W[1] + off * c_W[1], p_W[2] + off * c_W[2]};
       mju_addTo3(f_W, f);

@@ -168,15 +168,18 @@ RunResult run_scenario(const Scenario& s, const RunOptions& o) {
   // motors to idle (the thrust model's zero-thrust throttle), as PX4 spools up after arming.
   // Slamming the light hubs from rest to flight throttle would drive the blades into their
   // stops (a real ESC's start-up current limit prevents that).
-  const double settle_s = 0.3, spool_s = 0.7;
-  const double pre_roll = placement.held ? 1.5 : settle_s + spool_s;
-  const double t0 = pre_roll;
+  // In the air, after the 1.5 s spin-up on the weld the vehicle hovers freely for 3 s before
+  // t0, as the paper's flights start from a settled hover: the rate integrators learn the
+  // trim (the centre-of-mass offset, a fan already blowing) that the weld was holding.
+  const double settle_s = 0.3, spool_s = 0.7, held_s = 1.5, free_hover_s = 3.0;
+  const double release_t = held_s;
+  const double t0 = placement.held ? held_s + free_hover_s : settle_s + spool_s;
   const double idle = has_param(m, "mixer.C0") ? param(m, "mixer.C0") : 0.1;
 
   FanWind fans;
   for (const FanSpec& f : s.fans) {
     FanJet jet = calibrated_fan_jet(f.position_W, f.direction_W, f.diameter, f.speed_at_1m, 1.0);
-    jet.t_on_s = t0 + f.on_s;
+    jet.t_on_s = f.on_s <= 0 ? 0.0 : t0 + f.on_s;  // on at flight time 0: blowing through the pre-roll
     jet.t_off_s = t0 + f.off_s;
     fans.add(jet);
   }
@@ -218,7 +221,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& o) {
   std::string failure;
   try {
     for (long k = 0; k < total_steps; ++k) {
-      if (placement.held && d->time >= t0 - 1e-12 && m->eq_active[hold_weld]) release_airframe(m);
+      if (placement.held && d->time >= release_t - 1e-12 && m->eq_active[hold_weld]) release_airframe(m);
       sim.step1();
       if (placement.held || d->time >= t0 - 1e-12) {
         fsw.step(sim);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "physics/blade_element_rotor.h"
+#include "physics/com_offset.h"
 #include "physics/ground_pitch_disturbance.h"
 #include "physics/powertrain.h"
 #include "physics/rotor_geometry.h"
@@ -18,6 +19,7 @@ namespace hongsim {
 
 Simulation::Simulation(ModelPtr model, std::string name)
     : model_(std::move(model)), name_(std::move(name)) {
+  const bool mass_changed = apply_com_offset(model_.get());
   const mjModel* m = model_.get();
   n_rotors_ = static_cast<int>(find_rotors(m).size());
   throttle_slot_ = layout_.reserve("input.throttle", n_rotors_);
@@ -43,6 +45,7 @@ Simulation::Simulation(ModelPtr model, std::string name)
     effects_.push_back(std::make_unique<GroundPitchDisturbance>(m, layout_, rotor_aero_));
   layout_.check_fits(m);
   data_.reset(mj_makeData(m));
+  if (mass_changed) mj_setConst(model_.get(), data_.get());
   saved_xfrc_.assign(6 * m->nbody, 0.0);
   saved_qfrc_.assign(m->nv, 0.0);
   reset();
