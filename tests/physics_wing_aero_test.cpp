@@ -526,6 +526,35 @@ TEST(PhysicsWingAero, TurningEachEffectOffRemovesItsForce) {
   }
 }
 
+// Jet-boundary relief scales only the flow angle's share of the immersed lift: in still air
+// (slipstream along the chord) the elevons' effectiveness, which the mixers' K_e comes from,
+// is the same with any factor (up to the swirl's share); a cross-flow through the slipstream loads the wing less.
+TEST(PhysicsWingAero, JetLiftFactorKeepsElevonEffectivenessAndRelievesCrossFlowLift) {
+  const double p_air[3] = {0, 0, 2.0};
+  auto held = [&](double factor) {
+    ModelPtr m = hong_he();
+    set_param(m.get(), "propwash.jet_lift_factor", {factor});
+    auto a = std::make_unique<HeldAircraft>(p_air, std::move(m));
+    a->trim_hover();
+    return a;
+  };
+  auto full = held(1.0), relieved = held(0.5);
+  const auto e_full = full->deflect(0.1, -0.1), e_relieved = relieved->deflect(0.1, -0.1);
+  // 1.0 % apart (measured): the swirl's flow angle on the wing strips is relieved too.
+  EXPECT_NEAR(e_relieved.yaw, e_full.yaw, 0.02 * std::fabs(e_full.yaw));
+  EXPECT_GT(std::fabs(e_full.yaw), 1.0);
+  FanWind fans({calibrated_fan_jet({-1.0, 0, 1.88}, {1, 0, 0})});
+  double force[2];
+  int i = 0;
+  for (auto* a : {full.get(), relieved.get()}) {
+    a->sim().set_wind(&fans);
+    a->run(0.3);
+    force[i++] = a->force(0);
+  }
+  EXPECT_GT(force[1], 0.2 * force[0]);  // broadside drag and the outer wing remain
+  EXPECT_LT(force[1], 0.9 * force[0]);
+}
+
 TEST(PhysicsWingAero, StepDoesNotAllocate) {
   const double p_air[3] = {0, 0, 2.0};
   HeldAircraft a(p_air);
