@@ -58,6 +58,7 @@ TEST(SimWrenchFold, EqualsMujocoApplyFtPerBody) {
 TEST(SimStep2, TrajectoryEqualsMujocoStep2) {
   Simulation a(load_model(bundled_model("hong_he.xml")), "fold");
   Simulation b(load_model(bundled_model("hong_he.xml")), "mujoco");
+  a.set_explicit_damping(false);  // mj_step2 integrates the damping implicitly
   for (Simulation* s : {&a, &b}) set_general_state(*s, 11);
   const mjModel* m = a.model();
   double max_dq = 0.0;
@@ -80,6 +81,7 @@ TEST(SimStep2, TrajectoryEqualsMujocoStep2) {
 TEST(SimStep2, LoadCellEqualsMujocoStep2) {
   Simulation a(load_model(bundled_model("test_stand.xml")), "fold");
   Simulation b(load_model(bundled_model("test_stand.xml")), "mujoco");
+  a.set_explicit_damping(false);
   for (Simulation* s : {&a, &b}) set_general_state(*s, 5);
   for (int k = 0; k < 100; ++k) {
     a.step();
@@ -124,6 +126,39 @@ TEST(SimStep2, AccelerometerAtImuRateGivesTheImuTheSameSamples) {
   EXPECT_EQ(samples, 300);
   EXPECT_GT(stale, 2000);  // it really skipped
   for (int i = 0; i < m->nq; ++i) EXPECT_EQ(every.data()->qpos[i], rated.data()->qpos[i]);
+}
+
+// Explicit damping (MuJoCo's eulerdamp off) against MuJoCo 2.2.2's implicit Euler: the
+// stiffest damped dof is the elevon (h b / M = 0.11); a 10 deg servo step and the blades'
+// lead-lag motion at hover come out the same to a small fraction of their amplitudes.
+TEST(SimStep2, ExplicitDampingMatchesImplicitEuler) {
+  Simulation exp_(load_model(bundled_model("hong_he.xml")), "explicit");
+  Simulation imp(load_model(bundled_model("hong_he.xml")), "implicit");
+  imp.set_explicit_damping(false);
+  ASSERT_TRUE(exp_.explicit_damping());
+  EXPECT_GT(exp_.damping_ratio(), 0.05);
+  EXPECT_LE(exp_.damping_ratio(), Simulation::kExplicitDampingLimit);
+  const mjModel* m = imp.model();
+  const int elevon = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "elevon1_hinge")];
+  const int hinge = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "rotor1_blade1_hinge")];
+  for (Simulation* s : {&exp_, &imp}) {
+    const double p_W[3] = {0, 0, 1}, q_WB[4] = {0, 1, 0, 0};
+    hold_airframe(s->mutable_model(), s->data(), p_W, q_WB);
+    for (int i = 0; i < s->n_rotors(); ++i) s->set_throttle(i, 0.56);
+    s->set_servo(0, 10 * M_PI / 180);
+  }
+  double max_elevon = 0, max_hinge = 0, hinge_amplitude = 0;
+  for (int k = 0; k < 3000; ++k) {
+    exp_.step();
+    imp.step();
+    max_elevon = std::max(max_elevon, std::fabs(exp_.data()->qpos[elevon] - imp.data()->qpos[elevon]));
+    max_hinge = std::max(max_hinge, std::fabs(exp_.data()->qpos[hinge] - imp.data()->qpos[hinge]));
+    hinge_amplitude = std::max(hinge_amplitude, std::fabs(imp.data()->qpos[hinge]));
+  }
+  EXPECT_NEAR(imp.data()->qpos[elevon], 10 * M_PI / 180, 0.01);  // the servo did move
+  EXPECT_LT(max_elevon, 0.02 * 10 * M_PI / 180);
+  EXPECT_GT(hinge_amplitude, 1e-3);
+  EXPECT_LT(max_hinge, 0.02 * hinge_amplitude);
 }
 
 TEST(SimStep2, RejectsNegativeAccSensorRate) {

@@ -48,6 +48,11 @@ Simulation::Simulation(ModelPtr model, std::string name)
   if (mass_changed) mj_setConst(model_.get(), data_.get());
   saved_xfrc_.assign(6 * m->nbody, 0.0);
   saved_qfrc_.assign(m->nv, 0.0);
+  saved_damping_.assign(m->dof_damping, m->dof_damping + m->nv);
+  for (int i = 0; i < m->nv; ++i)
+    if (m->dof_damping[i] > 0)
+      damping_ratio_ = std::max(damping_ratio_, m->opt.timestep * m->dof_damping[i] / m->dof_M0[i]);
+  set_explicit_damping(true);
   reset();
 }
 
@@ -123,7 +128,14 @@ void Simulation::step2() {
   std::copy(saved_qfrc_.begin(), saved_qfrc_.end(), d->qfrc_applied);
   if (acc_sensors_due()) mj_sensorAcc(m, d);
   mj_checkAcc(m, d);
-  mj_Euler(m, d);
+  if (explicit_damping_) {
+    // mj_Euler without damping is MuJoCo's explicit branch; the damping force is in qfrc_passive.
+    std::fill(m->dof_damping, m->dof_damping + nv, 0.0);
+    mj_Euler(m, d);
+    std::copy(saved_damping_.begin(), saved_damping_.end(), m->dof_damping);
+  } else {
+    mj_Euler(m, d);
+  }
   check_mujoco_warnings(d, name_, step_start_time_);
 }
 

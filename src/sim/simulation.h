@@ -65,6 +65,16 @@ class Simulation {
   void set_servo(int elevon, double angle_rad) { data_->userdata[servo_slot_ + elevon] = angle_rad; }
   double servo_command(int elevon) const { return data_->userdata[servo_slot_ + elevon]; }
 
+  // MuJoCo 2.2.2's Euler integrates joint damping implicitly, refactoring M + h B on every
+  // step (~6 % of Hong He's step). MuJoCo 2.3.3+ can turn that off (mjDSBL_EULERDAMP) where
+  // the damping is small against the timestep; 2.2.2 cannot, so step2 does it when every
+  // damped dof has h b / M_ii <= kExplicitDampingLimit: the damping then acts through the
+  // explicit passive force MuJoCo already puts in qfrc_passive. Off: always implicit.
+  static constexpr double kExplicitDampingLimit = 0.2;
+  void set_explicit_damping(bool on) { explicit_damping_ = on && damping_ratio_ <= kExplicitDampingLimit; }
+  bool explicit_damping() const { return explicit_damping_; }
+  double damping_ratio() const { return damping_ratio_; }  // max over dofs of h b / M_ii at qpos0
+
   const BladeElementRotor& rotor_aero() const { return *rotor_aero_; }
   const Powertrain& powertrain() const { return *powertrain_; }
   const ServoEffect* servos() const { return servos_; }  // null on models without elevons
@@ -92,7 +102,9 @@ class Simulation {
   bool collision_skipped_ = false;
   double acc_sensor_rate_hz_ = 0;
   WrenchFold fold_{model_.get()};
-  std::vector<double> saved_xfrc_, saved_qfrc_;  // step2's scratch, sized once
+  std::vector<double> saved_xfrc_, saved_qfrc_, saved_damping_;  // step2's scratch, sized once
+  double damping_ratio_ = 0;
+  bool explicit_damping_ = false;
   bool acc_sensors_due() const;
 };
 
