@@ -14,6 +14,7 @@ namespace {
 
 TEST(Bench, ShortRunWritesTheIssueFields) {
   BenchOptions o;
+  o.models = {"stand", "hong_he"};
   o.steps = 300;
   o.settle_s = 0.05;
   o.quiet = true;
@@ -46,6 +47,24 @@ TEST(Bench, ShortRunWritesTheIssueFields) {
     for (const char* key : {"ngeom", "nv", "nefc"}) EXPECT_TRUE(m["notes"].contains(key)) << key;
   }
   EXPECT_EQ(j["models"][1]["notes"]["nefc"], 10);  // weld (6) + blade-hinge friction loss (4)
+}
+
+// The closed-loop figure of eight: flown by FlightRig, timed once on the path; the reference
+// modes replay 0.2 s stretches (3000 steps = one and a half of them) of free flight.
+TEST(Bench, FigureEightIsFlownClosedLoop) {
+  BenchOptions o;
+  o.models = {"figure8_sea"};
+  o.steps = 3000;
+  o.quiet = true;
+  const std::vector<BenchResult> results = run_bench(o);
+  ASSERT_EQ(results.size(), 1u);
+  const BenchResult& r = results[0];
+  EXPECT_EQ(r.name, "figure8_sea");
+  for (const BenchModeResult* mr : {&r.effects, &r.effects_off, &r.bare}) EXPECT_EQ(mr->steps, 3000);
+  EXPECT_EQ(r.nefc, 4);  // free flight: the blade-hinge friction loss only
+  ASSERT_EQ(r.rotor_thrust_n.size(), 2u);
+  for (double t : r.rotor_thrust_n) EXPECT_NEAR(t, 11.0, 4.0);  // flying, not falling
+  EXPECT_GT(r.overhead_ratio(), 0);
 }
 
 TEST(Bench, UnknownModelIsRejected) {

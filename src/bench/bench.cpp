@@ -21,7 +21,9 @@
 #include "physics/rotor_geometry.h"
 #include "sensors/encoder.h"
 #include "sensors/sensor_config.h"
+#include "sim/flight_rig.h"
 #include "sim/hold_weld.h"
+#include "sim/scenario.h"
 #include "sim/model.h"
 #include "sim/mujoco_errors.h"
 #include "sim/simulation.h"
@@ -45,12 +47,17 @@ const char* mode_name(int m) {
 class BenchCase {
  public:
   virtual ~BenchCase() = default;
-  Simulation& sim() { return *sim_; }
+  virtual Simulation& sim() { return *sim_; }
   virtual const char* name() const = 0;
   virtual std::string mjcf() const = 0;
   virtual std::string driver() const = 0;
   // One physics step with all effects on and the model's host (flight-side code) running.
   virtual void step_effects() = 0;
+  // Simulated time with effects on before timing starts.
+  virtual double settle_s(const BenchOptions& o) const { return o.settle_s; }
+  // A free-flying case falls without its effects: its effects_off and bare chunks replay
+  // the same short stretch from the settled state instead of continuing (0: continue).
+  virtual long reference_replay_steps() const { return 0; }
 
  protected:
   std::unique_ptr<Simulation> sim_;
@@ -129,10 +136,43 @@ class StandCase final : public BenchCase {
   std::string driver_;
 };
 
+// The closed-loop figure of eight (issue 3): scenarios/figure8_<actuation>.yaml flown by
+// FlightRig exactly as `hongsim run` flies it (flight software at its rates, mixer plugin,
+// airframe aerodynamics), timed from flight time 2.5 s, when the vehicle is on the path.
+class Figure8Case final : public BenchCase {
+ public:
+  explicit Figure8Case(const std::string& actuation)
+      : name_("figure8_" + actuation),
+        scenario_(load_scenario(std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios" / (name_ + ".yaml"))),
+        rig_(std::make_unique<FlightRig>(scenario_, scenario_.seed)) {}
+  Simulation& sim() override { return rig_->sim(); }
+  const char* name() const override { return name_.c_str(); }
+  std::string mjcf() const override { return "mjcf/hong_he.xml"; }
+  std::string driver() const override {
+    return "scenarios/" + name_ + ".yaml flown closed loop by FlightRig (as hongsim run: " + scenario_.actuation +
+           " mixer plugin, PX4-style controllers at their rates); timed from flight time 2.5 s; effects_off and "
+           "bare replay 0.2 s from the same state each chunk (without thrust the vehicle falls)";
+  }
+  void step_effects() override { rig_->step(); }
+  double settle_s(const BenchOptions&) const override { return rig_->t0() + 2.5; }
+  long reference_replay_steps() const override {
+    return std::lround(0.2 / rig_->sim().model()->opt.timestep);
+  }
+
+ private:
+  std::string name_;
+  Scenario scenario_;
+  std::unique_ptr<FlightRig> rig_;
+};
+
+const char* const kBenchModels = "stand, hong_he, figure8_sea, figure8_cea";
+
 std::unique_ptr<BenchCase> make_case(const std::string& name, const BenchOptions& o) {
   if (name == "stand") return std::make_unique<StandCase>(o);
   if (name == "hong_he") return std::make_unique<HongHeCase>(o);
-  throw std::runtime_error("bench: unknown model '" + name + "' (known: stand, hong_he)");
+  if (name == "figure8_sea") return std::make_unique<Figure8Case>("sea");
+  if (name == "figure8_cea") return std::make_unique<Figure8Case>("cea");
+  throw std::runtime_error("bench: unknown model '" + name + "' (known: " + kBenchModels + ")");
 }
 
 // The timed loops. Kept free of anything but the stepping itself. Returns the number of
@@ -160,7 +200,8 @@ __attribute__((noinline)) long step_mode(BenchCase& c, int mode, long n) {
 
 // What the next step depends on - MuJoCo 3's mjSTATE_INTEGRATION, for 2.2.2 (whose
 // eq_active lives in mjModel): time, qpos, qvel, act, qacc_warmstart, ctrl, qfrc_applied,
-// xfrc_applied, mocap pose and userdata (hongsim's effect state and inputs). Switching the
+// xfrc_applied, mocap pose, userdata (hongsim's effect state and inputs) and sensordata
+// (the accelerometer holds between IMU ticks). Switching the
 // modes with it instead of three more mjData keeps the bench's memory that of one
 // simulation: each mjData carries ~14 MB of stack and buffer, which mj_copyData touches.
 class IntegrationState {
@@ -194,7 +235,7 @@ class IntegrationState {
     int n;
     bool input;
   };
-  static std::array<Field, 10> fields(const mjModel* m) {
+  static std::array<Field, 11> fields(const mjModel* m) {
     return {{{[](mjData* d) { return d->qpos; }, m->nq, false},
              {[](mjData* d) { return d->qvel; }, m->nv, false},
              {[](mjData* d) { return d->act; }, m->na, false},
@@ -204,7 +245,9 @@ class IntegrationState {
              {[](mjData* d) { return d->xfrc_applied; }, 6 * m->nbody, true},
              {[](mjData* d) { return d->mocap_pos; }, 3 * m->nmocap, false},
              {[](mjData* d) { return d->mocap_quat; }, 4 * m->nmocap, false},
-             {[](mjData* d) { return d->userdata; }, m->nuserdata, false}}};
+             {[](mjData* d) { return d->userdata; }, m->nuserdata, false},
+             // The accelerometer holds its value between IMU ticks (Simulation::set_acc_sensor_rate).
+             {[](mjData* d) { return d->sensordata; }, m->nsensordata, false}}};
   }
   static std::size_t size(const mjModel* m) {
     std::size_t n = 1;
@@ -233,7 +276,7 @@ BenchResult bench_model(const std::string& model_name, const BenchOptions& o) {
 
   // Settle with effects on (rotor speed, inflow, motor current reach their steady state).
   s.set_effects_on(true);
-  step_mode(*bc, 0, std::lround(o.settle_s / dt));
+  step_mode(*bc, 0, std::lround(bc->settle_s(o) / dt));
 
   // One saved state per mode, all starting from the settled state.
   // effects_off and bare: the rotors keep the settled spin and coast; no motor torque
@@ -243,15 +286,23 @@ BenchResult bench_model(const std::string& model_name, const BenchOptions& o) {
     state[mode].save(m, s.data());
     if (mode != static_cast<int>(Mode::kEffects)) state[mode].zero_inputs(m);
   }
+  const long replay = bc->reference_replay_steps();
   struct Chunk { double wall_s, cpu_s; long skipped; };
   auto run_chunk = [&](int mode, long n) {
-    state[mode].restore(m, s.data());
+    const bool replaying = replay > 0 && mode != static_cast<int>(Mode::kEffects);
     s.set_effects_on(mode != static_cast<int>(Mode::kEffectsOff));
-    const double c0 = thread_cpu_s();
-    const auto t0 = Clock::now();
-    const long skipped = step_mode(*bc, mode, n);
-    const Chunk c{seconds_since(t0), thread_cpu_s() - c0, skipped};
-    state[mode].save(m, s.data());
+    Chunk c{0, 0, 0};
+    for (long done = 0; done < n;) {
+      const long k = replaying ? std::min(replay, n - done) : n;
+      state[mode].restore(m, s.data());
+      const double c0 = thread_cpu_s();
+      const auto t0 = Clock::now();
+      c.skipped += step_mode(*bc, mode, k);
+      c.wall_s += seconds_since(t0);
+      c.cpu_s += thread_cpu_s() - c0;
+      if (!replaying) state[mode].save(m, s.data());
+      done += k;
+    }
     return c;
   };
 
@@ -326,8 +377,8 @@ double peak_rss_mb() {
 std::vector<BenchResult> run_bench(const BenchOptions& o) {
   if (!(o.seconds > 0) && o.steps <= 0) throw std::runtime_error("bench: --seconds must be > 0");
   for (const std::string& name : o.models)
-    if (name != "stand" && name != "hong_he")
-      throw std::runtime_error("bench: unknown model '" + name + "' (known: stand, hong_he)");
+    if (name != "stand" && name != "hong_he" && name != "figure8_sea" && name != "figure8_cea")
+      throw std::runtime_error("bench: unknown model '" + name + "' (known: " + kBenchModels + ")");
   std::vector<BenchResult> out;
   const double baseline = peak_rss_mb();
   for (const std::string& name : o.models) {
@@ -339,23 +390,28 @@ std::vector<BenchResult> run_bench(const BenchOptions& o) {
 }
 
 void print_bench_table(const std::vector<BenchResult>& results) {
-  std::printf("%-8s %-8s %-12s %9s %9s %9s %9s %11s %8s %8s\n", "model", "dt_s", "mode", "steps",
+  std::printf("%-12s %-8s %-12s %9s %9s %9s %9s %11s %8s %8s\n", "model", "dt_s", "mode", "steps",
               "us/step", "best_us", "cpu_us", "steps/s", "RTF", "ratio");
   for (const BenchResult& r : results) {
     const BenchModeResult* modes[kModes] = {&r.effects, &r.effects_off, &r.bare};
     for (int mode = 0; mode < kModes; ++mode) {
       const BenchModeResult& mr = *modes[mode];
       if (mr.steps == 0) continue;
-      std::printf("%-8s %-8.1e %-12s %9ld %9.3f %9.3f %9.3f %11.0f %8.2f %8.3f\n", r.name.c_str(), r.dt,
+      std::printf("%-12s %-8.1e %-12s %9ld %9.3f %9.3f %9.3f %11.0f %8.2f %8.3f\n", r.name.c_str(), r.dt,
                   mode_name(mode), mr.steps, mr.us_per_step(), mr.best_chunk_us,
                   1e6 * mr.cpu_s / mr.steps, mr.steps_per_s(), mr.rtf(),
                   r.bare.steps ? mr.us_per_step() / r.bare.us_per_step() : 0.0);
     }
-    std::printf("%-8s peak RSS %.1f MB; ngeom %d (%d collidable), nbody %d, nv %d, nefc %d, ncon %d; "
+    std::printf("%-12s peak RSS %.1f MB; ngeom %d (%d collidable), nbody %d, nv %d, nefc %d, ncon %d; "
                 "collision skipped on %.1f %% of steps\n",
                 r.name.c_str(), r.peak_rss_mb, r.ngeom, r.ngeom_collidable, r.nbody, r.nv, r.nefc,
                 r.ncon, 100 * r.collision_skipped_fraction);
   }
+  for (const BenchResult& r : results)
+    if (r.name.rfind("figure8_", 0) == 0 && r.effects.steps && r.bare.steps)
+      std::printf("%s targets (issue 3): RTF %.2f (>= 8: %s), overhead %.3f (<= 1.5: %s)\n", r.name.c_str(),
+                  r.effects.rtf(), r.effects.rtf() >= 8 ? "yes" : "NO", r.overhead_ratio(),
+                  r.overhead_ratio() <= 1.5 ? "yes" : "NO");
   for (const BenchResult& r : results)
     if (r.name == "hong_he" && r.effects.steps && r.bare.steps)
       std::printf("hong_he targets (issue 2): RTF %.2f (>= 10: %s), overhead %.3f (<= 1.5: %s), peak RSS %.1f MB "
@@ -403,6 +459,10 @@ void write_bench_json(const std::vector<BenchResult>& results, const BenchOption
                   {"rotor_thrust_n", r.rotor_thrust_n},
                   {"peak_rss", "process peak (getrusage ru_maxrss) after this model's runs; "
                                "models run in the listed order"}};
+    if (r.name.rfind("figure8_", 0) == 0)
+      j["targets"] = {{"rtf_min", 8.0},
+                      {"overhead_ratio_max", 1.5},
+                      {"met", r.effects.rtf() >= 8.0 && r.overhead_ratio() <= 1.5}};
     if (r.name == "hong_he")
       j["targets"] = {{"rtf_min", 10.0},
                       {"overhead_ratio_max", 1.5},
