@@ -28,8 +28,6 @@ std::string fmt(const std::optional<double>& v, int digits = 2) {
   return os.str();
 }
 
-std::string stem(const std::filesystem::path& p) { return p.stem().string(); }
-
 void plot_pair(const std::filesystem::path& png, const std::string& title, const std::string& signal,
                const std::string& unit, const std::map<std::string, io::FlightLog>& logs,
                const std::vector<std::string>& runs) {
@@ -120,6 +118,19 @@ std::vector<PaperComparison> read_paper_index(const std::filesystem::path& index
     if (c["cea"]) p.cea = dir / c["cea"].as<std::string>();
     p.paper_sea = number(c["paper_sea"]);
     p.paper_cea = number(c["paper_cea"]);
+    p.cea_over_sea_min = number(c["cea_over_sea_min"]);
+    p.sea_over_cea_max = number(c["sea_over_cea_max"]);
+    p.sea_min = number(c["sea_min"]);
+    p.sea_max = number(c["sea_max"]);
+    if (c["why"]) p.why = c["why"].as<std::string>();
+    for (const auto& kv : c) {
+      static const std::set<std::string> known = {"id", "metric", "better", "sea", "cea", "paper_sea", "paper_cea",
+                                                  "cea_over_sea_min", "sea_over_cea_max", "sea_min", "sea_max", "why"};
+      const std::string key = kv.first.as<std::string>();
+      if (!known.count(key))
+        throw std::runtime_error(index.string() + ":" + std::to_string(kv.first.Mark().line + 1) + ": comparison " +
+                                 p.id + ": unknown key '" + key + "'");
+    }
     out.push_back(p);
   }
   return out;
@@ -172,11 +183,22 @@ PaperResult run_paper_suite(const PaperOptions& o) {
     c.sim_cea = value(c.cea, c.metric);
     if (c.sim_sea && c.sim_cea && !c.better.empty())
       c.direction_matches = c.better == "sea_lower" ? *c.sim_sea < *c.sim_cea : *c.sim_sea > *c.sim_cea;
+    if (c.sim_sea) {
+      bool met = true, any = false;
+      if (c.cea_over_sea_min && c.sim_cea) { any = true; met = met && *c.sim_cea >= *c.cea_over_sea_min * *c.sim_sea; }
+      if (c.sea_over_cea_max && c.sim_cea) { any = true; met = met && *c.sim_sea <= *c.sea_over_cea_max * *c.sim_cea; }
+      if (c.sea_min) { any = true; met = met && *c.sim_sea >= *c.sea_min; }
+      if (c.sea_max) { any = true; met = met && *c.sim_sea <= *c.sea_max; }
+      if (any) c.requirement_met = met;
+    }
     auto j = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
     comparisons.push_back({{"id", c.id}, {"sim_sea", j(c.sim_sea)}, {"sim_cea", j(c.sim_cea)},
                            {"paper_sea", j(c.paper_sea)}, {"paper_cea", j(c.paper_cea)},
                            {"direction_matches", c.direction_matches ? nlohmann::json(*c.direction_matches)
-                                                                     : nlohmann::json(nullptr)}});
+                                                                     : nlohmann::json(nullptr)},
+                           {"requirement_met", c.requirement_met ? nlohmann::json(*c.requirement_met)
+                                                                 : nlohmann::json(nullptr)},
+                           {"why", c.why}});
   }
   nlohmann::json saturation, failures = nlohmann::json::object();
   for (const auto& r : result.runs) {
@@ -205,7 +227,23 @@ PaperResult run_paper_suite(const PaperOptions& o) {
        << (c.direction_matches ? (*c.direction_matches ? "yes" : "**no**") : std::string("(SEA only)")) << " |\n";
     if (c.direction_matches) { ++counted; matches += *c.direction_matches; }
   }
-  md << "\n" << matches << " of " << counted << " SEA/CEA comparisons go the paper's way.\n\n"
+  md << "\n" << matches << " of " << counted << " SEA/CEA comparisons go the paper's way.\n\n";
+  md << "## Required outcomes (issue 3)\n\n| comparison | requirement | met |\n|---|---|---|\n";
+  for (const auto& c : result.comparisons) {
+    if (!c.requirement_met) continue;
+    std::ostringstream req;
+    if (c.cea_over_sea_min) req << "CEA >= " << *c.cea_over_sea_min << " x SEA ";
+    if (c.sea_over_cea_max) req << "SEA <= " << *c.sea_over_cea_max << " x CEA ";
+    if (c.sea_min) req << "SEA >= " << *c.sea_min << " ";
+    if (c.sea_max) req << "SEA <= " << *c.sea_max << " ";
+    md << "| " << c.id << " | " << req.str() << "| " << (*c.requirement_met ? "yes" : "**no**") << " |\n";
+  }
+  md << "\n## Where the simulation disagrees with the paper, and why\n\n";
+  for (const auto& c : result.comparisons) {
+    const bool disagrees = (c.direction_matches && !*c.direction_matches) || (c.requirement_met && !*c.requirement_met);
+    if (disagrees) md << "- **" << c.id << "**: " << (c.why.empty() ? "(no explanation recorded)" : c.why) << "\n";
+  }
+  md << "\n"
      << "## Elevon saturation (the paper's explanation, measured)\n\n| run | share of time with an elevon at its limit |\n|---|---|\n";
   for (const auto& r : result.runs)
     md << "| " << r.name << " | "

@@ -18,6 +18,11 @@ struct PaperComparison {
   std::optional<double> paper_sea, paper_cea;
   std::optional<double> sim_sea, sim_cea;
   std::optional<bool> direction_matches;
+  // Issue 3's required outcome, when it names one: cea/sea >= cea_over_sea_min,
+  // sea/cea <= sea_over_cea_max, or (SEA only) sim_sea within [sea_min, sea_max].
+  std::optional<double> cea_over_sea_min, sea_over_cea_max, sea_min, sea_max;
+  std::optional<bool> requirement_met;
+  std::string why;  // where the simulation disagrees with the paper: the measured reason
 };
 
 struct PaperOptions {
