@@ -215,7 +215,7 @@ TEST(RenderFrameScheduler, FrameCountIsRoundDurationTimesFpsAndFramesAreNearThei
   }
 }
 
-TEST(RenderFrameScheduler, StepsLongerThanAFrameRepeatFramesInsteadOfDroppingThem) {
+TEST(RenderFrameScheduler, StepsOverAFrameRepeatFramesInsteadOfDroppingThem) {
   FrameScheduler s(30, 1.0, 0.1);
   long rendered = s.due(0);
   s.take(rendered);

@@ -1,0 +1,37 @@
+// The full `hongsim paper` suite (label "long": ~2-3 min on 2 cores, not in CI's fast set;
+// run it with `ctest --test-dir build -L long`). It must fly every experiment without a
+// failed run and keep the comparisons that go the paper's way (10 of 15, session 2).
+#include <gtest/gtest.h>
+
+#include "experiments/paper_suite.h"
+#include "io/json_file.h"
+#include "support/scratch_dir.h"
+
+namespace hongsim {
+namespace {
+
+TEST(PaperSuiteLong, EveryExperimentFliesAndTheRecordedDirectionsHold) {
+  testing_support::ScratchDir dir("paper_long");
+  PaperOptions o;
+  o.out_dir = dir.path;
+  o.quiet = true;
+  run_paper_suite(o);
+  const nlohmann::json j = io::read_json(dir.path / "paper.json");
+  EXPECT_TRUE(j["failed_runs"].empty()) << j["failed_runs"].dump();
+  int matches = 0, counted = 0;
+  for (const auto& c : j["comparisons"]) {
+    if (c["direction_matches"].is_boolean()) {
+      ++counted;
+      matches += c["direction_matches"].get<bool>();
+    }
+    if (c["id"] == "takeoff_att.pitch_err_max_deg") {
+      EXPECT_TRUE(c["requirement_met"].get<bool>());
+    }
+  }
+  EXPECT_EQ(counted, 15);
+  EXPECT_GE(matches, 10);
+  EXPECT_TRUE(std::filesystem::exists(dir.path / "report.md"));
+}
+
+}  // namespace
+}  // namespace hongsim
