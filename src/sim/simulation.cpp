@@ -111,11 +111,12 @@ bool Simulation::acc_sensors_due() const {
 void Simulation::step2() {
   mjModel* m = model_.get();
   mjData* d = data_.get();
-  // mj_step2 of MuJoCo 2.2.2 (engine_forward.c) step by step, with two changes: the body
-  // wrenches reach the generalized forces through WrenchFold instead of MuJoCo's
-  // per-body mj_applyFT, and the acceleration-stage sensors run only when due. For the
-  // dynamics xfrc_applied is folded into qfrc_applied; both are restored before the
-  // sensors (the load cell's cfrc_ext includes xfrc_applied) so hosts see them unchanged.
+  // mj_step2 of MuJoCo 2.2.2 (engine_forward.c) step by step, with three changes: the body
+  // wrenches reach the generalized forces through WrenchFold instead of MuJoCo's per-body
+  // mj_applyFT, the acceleration-stage sensors run only when due, and small joint damping
+  // stays explicit (set_explicit_damping). For the dynamics xfrc_applied is folded into
+  // qfrc_applied; both are restored before the sensors (the load cell's cfrc_ext includes
+  // xfrc_applied) so hosts see them unchanged.
   const int nv = m->nv, nx = 6 * m->nbody;
   std::copy(d->xfrc_applied, d->xfrc_applied + nx, saved_xfrc_.begin());
   std::copy(d->qfrc_applied, d->qfrc_applied + nv, saved_qfrc_.begin());

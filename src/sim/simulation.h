@@ -70,6 +70,7 @@ class Simulation {
   // the damping is small against the timestep; 2.2.2 cannot, so step2 does it when every
   // damped dof has h b / M_ii <= kExplicitDampingLimit: the damping then acts through the
   // explicit passive force MuJoCo already puts in qfrc_passive. Off: always implicit.
+  // The damping is the model's at construction (overlays are applied before).
   static constexpr double kExplicitDampingLimit = 0.2;
   void set_explicit_damping(bool on) { explicit_damping_ = on && damping_ratio_ <= kExplicitDampingLimit; }
   bool explicit_damping() const { return explicit_damping_; }
