@@ -60,8 +60,11 @@ comparisons:
        C = 0.6; 0.84 N m without propwash), more than the cyclic's 2 K_a A_max = 1.0 N m, so SEA cannot trim
        the attitude the paper flew and pitch runs on to -90 deg. The moment comes from the wing's lift acting
        ~10 cm behind the centre of mass, whose position relative to the wing is an estimate from photos
-       (docs/airframe.md). The altitude-hold thrust law (weight / cos(pitch), no wing lift) also saturates the
-       motors, which overspeeds the vehicle."}
+       (docs/airframe.md). As the pitch runs away the altitude loop (vertical-velocity PI around the hover
+       thrust) saturates the motors, and the vehicle overspeeds. A slower pitch ramp does not help, it
+       fails earlier: at 10 deg/s pitch runs away at -44 deg and 7 m/s, at 5 deg/s at -33 deg and 6 m/s
+       (0.94 N m demanded), because at small pitch the stalled wing meets the flow nearly broadside with
+       its normal force near mid-chord, ~11 cm behind the centre of mass."}
   - {id: transition.speed_max_m_s, metric: speed_max_m_s, sea: transition_sea.yaml, paper_sea: 9.6, sea_min: 9.0,
      why: "Reached, but past the paper's 9.6 m/s: see transition.pitch_min_deg."}
   - {id: transition.roll_err_max_deg, metric: roll_err_max_deg, sea: transition_sea.yaml, paper_sea: 5.3}

@@ -48,7 +48,7 @@ const std::vector<ShortRun> kRuns = {
     {"wind_step_x_cea", 18, {{"yaw_err_max_deg", 36.0340, 1.7337}, {"roll_err_max_deg", 4.7881, 0.1556}}},
     {"wind_step_y_sea", 18, {{"yaw_err_max_deg", 10.1360, 0.0784}}},
     {"wind_step_y_cea", 18, {{"yaw_err_max_deg", 17.1880, 0.8858}}},
-    {"transition_sea", 7, {{"pitch_min_deg", -89.9306, 0.0146}, {"speed_max_m_s", 22.5014, 0.1274}}},
+    {"transition_sea", 7, {{"pitch_min_deg", -89.9812, 0.0029}, {"speed_max_m_s", 21.1754, 0.0522}}},
 };
 
 std::map<std::string, double> fly(const ShortRun& c) {

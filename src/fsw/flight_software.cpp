@@ -88,6 +88,7 @@ void FlightSoftware::reset(double t0) {
   gyro_bias_estimate_B_ = Eigen::Vector3d(imu_.gyro_bias());
   telemetry_ = FswTelemetry{};
   start_altitude_ = std::nan("");
+  altitude_integral_ = 0;
 }
 
 void FlightSoftware::read_truth(const Simulation& sim, double t) {
@@ -112,14 +113,23 @@ void FlightSoftware::run_position(double t) {
     return;
   }
   if (setpoint_.altitude_hold) {
-    // Transition / fixed-wing flight: attitude commanded, thrust holds the altitude with the
-    // position controller's vertical gains, divided by the thrust axis' vertical share.
+    // Transition / fixed-wing flight: attitude commanded; thrust from a vertical-velocity PI
+    // loop (the position controller's MPC_Z_* gains) around the hover thrust, its feedback
+    // divided by the thrust axis' vertical share. Not the hover law m (g - a_z) / cos(tilt):
+    // that makes the thrust carry the whole weight while the wing takes it over as the speed
+    // builds (it saturated the motors and flew to 22 m/s). The integrator holds the trim.
     const auto& g = config_.control.position;
-    const double v_z_sp = g.MPC_Z_P * (setpoint_.p_N.z() - x.p_N.z());
-    const double a_z = g.MPC_Z_VEL_P_ACC * (v_z_sp - x.v_N.z());
-    const double f = mass_ * (control::kOneG - a_z) / std::max(0.3, tilt_cos(x.q_NB));
+    const double dt = 1.0 / config_.position_rate_hz;
+    const double cos_tilt = std::max(0.3, tilt_cos(x.q_NB));
+    const double e_vz = g.MPC_Z_P * (setpoint_.p_N.z() - x.p_N.z()) - x.v_N.z();  // NED, + down
+    const double f_max = scale.newtons(g.MPC_THR_MAX), f_min = 0.1 * mass_ * control::kOneG;
+    const double f_unclamped = mass_ * control::kOneG - mass_ * (g.MPC_Z_VEL_P_ACC * e_vz + altitude_integral_) / cos_tilt;
+    // Integrate only while the thrust is inside its limits, or when it brings it back in.
+    const double di = g.MPC_Z_VEL_I_ACC * e_vz * dt;
+    if ((f_unclamped < f_max || di > 0) && (f_unclamped > f_min || di < 0)) altitude_integral_ += di;
+    const double f = std::clamp(f_unclamped, f_min, f_max);
     const Eigen::Quaterniond q_d = frames::quat_from_rpy(setpoint_.roll, setpoint_.pitch, setpoint_.yaw);
-    attitude_.set_attitude_setpoint(q_d, std::min(f, scale.newtons(g.MPC_THR_MAX)));
+    attitude_.set_attitude_setpoint(q_d, f);
     return;
   }
   control::PositionState state;

@@ -93,6 +93,7 @@ class FlightSoftware {
   FswTelemetry telemetry_;
   double t0_ = 0;
   double start_altitude_ = 0;
+  double altitude_integral_ = 0;  // m/s^2, transition altitude loop
 };
 
 }  // namespace hongsim
