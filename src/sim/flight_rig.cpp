@@ -7,6 +7,7 @@
 
 #include "fsw/frames.h"
 #include "fsw/plugin_loader.h"
+#include "io/json_file.h"
 #include "sensors/sensor_config.h"
 #include "sim/hold_weld.h"
 #include "sim/model.h"
@@ -71,8 +72,27 @@ control::ControlParams control_params(const Scenario& s) {
   return c;
 }
 
-PluginConfig mixer_config(const mjModel* m, const Scenario& s) {
+// K_a and gamma0 that `hongsim stand` measured at the throttle nearest its hover throttle.
+void apply_stand_result(const std::filesystem::path& file, PluginConfig& c) {
+  const nlohmann::json j = io::read_json(file);
+  auto need = [&](const nlohmann::json& o, const char* key) -> double {
+    if (!o.contains(key) || !o[key].is_number())
+      throw std::runtime_error(file.string() + ": not a hongsim stand result (no number '" + std::string(key) + "')");
+    return o[key].get<double>();
+  };
+  if (!j.contains("hover") || !j.contains("throttles") || j["throttles"].empty())
+    throw std::runtime_error(file.string() + ": not a hongsim stand result (needs 'hover' and 'throttles')");
+  const double hover = need(j["hover"], "throttle");
+  const nlohmann::json* best = nullptr;
+  for (const auto& t : j["throttles"])
+    if (!best || std::fabs(need(t, "throttle") - hover) < std::fabs(need(*best, "throttle") - hover)) best = &t;
+  c["K_a"] = need(*best, "K_a_Nm");
+  c["gamma0_deg"] = need(*best, "gamma0_deg");
+}
+
+PluginConfig scenario_mixer_config(const mjModel* m, const Scenario& s) {
   PluginConfig c = plugin_config_from_model(m, "mixer.");
+  if (!s.mixer_from_stand.empty()) apply_stand_result(s.mixer_from_stand, c);
   for (const auto& [k, v] : s.mixer) c[k] = v;
   // Each plugin takes exactly the keys it declares: pass those only.
   const std::vector<std::string> keys = mixer_plugin_config_keys(s.actuation);
@@ -108,7 +128,8 @@ FlightRig::FlightRig(const Scenario& s, std::uint64_t seed) : sim_(scenario_mode
   FlightSoftwareConfig cfg;
   cfg.control = control_params(s);
   cfg.mixer = s.actuation;
-  cfg.mixer_config = mixer_config(m, s);
+  mixer_config_ = scenario_mixer_config(m, s);
+  cfg.mixer_config = mixer_config_;
   cfg.seed = seed;
   airframe_ = require_id(m, mjOBJ_BODY, "airframe");
   const Eigen::Vector3d start_W(d->xpos + 3 * airframe_);

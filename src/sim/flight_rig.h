@@ -26,6 +26,7 @@ class FlightRig {
   const Simulation& sim() const { return sim_; }
   const FlightSoftware& fsw() const { return *fsw_; }
   const FanWind& fans() const { return fans_; }
+  const PluginConfig& mixer_config() const { return mixer_config_; }  // as passed to the plugin
   int airframe_body() const { return airframe_; }
   double t0() const { return t0_; }  // simulation time of flight time 0
   double flight_time() const { return sim_.data()->time - t0_; }
@@ -37,6 +38,7 @@ class FlightRig {
  private:
   Simulation sim_;
   FanWind fans_;
+  PluginConfig mixer_config_;
   std::unique_ptr<FlightSoftware> fsw_;
   int airframe_ = -1, hold_weld_ = -1;
   bool held_ = false;

@@ -31,8 +31,9 @@ constexpr double kDeg = M_PI / 180;
 const std::vector<std::string> kExtraColumns = {"elevon_saturated", "landed", "rotor_thrust1", "rotor_thrust2",
                                                 "wind_x", "wind_y", "wind_z"};
 
-void write_sidecar(const Scenario& s, const RunOptions& o, const Simulation& sim, std::uint64_t seed,
+void write_sidecar(const Scenario& s, const RunOptions& o, const FlightRig& rig, std::uint64_t seed,
                    const std::string& status, const std::string& message) {
+  const Simulation& sim = rig.sim();
   nlohmann::json j;
   j["scenario"] = s.file.string();
   j["name"] = s.name;
@@ -41,6 +42,8 @@ void write_sidecar(const Scenario& s, const RunOptions& o, const Simulation& sim
   j["overlays"] = nlohmann::json::array();
   for (const auto& ov : s.overlays) j["overlays"].push_back(ov.string());
   j["actuation"] = s.actuation;
+  j["mixer_config"] = rig.mixer_config();
+  if (!s.mixer_from_stand.empty()) j["mixer_from_stand"] = s.mixer_from_stand.string();
   j["seed"] = seed;
   j["build"] = {{"version", HONGSIM_VERSION}, {"compiler", __VERSION__}, {"mujoco", mj_version()}};
   j["rates_hz"] = {{"physics", 1.0 / sim.model()->opt.timestep}, {"imu", 1000}, {"encoder", 910},
@@ -167,11 +170,11 @@ RunResult run_scenario(const Scenario& s, const RunOptions& o) {
   }
   log.close();
   if (!failure.empty()) {
-    write_sidecar(s, o, sim, seed, "diverged", failure);
+    write_sidecar(s, o, rig, seed, "diverged", failure);
     throw std::runtime_error(s.name + ": simulation diverged, log kept in " + (o.out_dir / "log.csv").string() +
                              ": " + failure);
   }
-  write_sidecar(s, o, sim, seed, "ok", "");
+  write_sidecar(s, o, rig, seed, "ok", "");
 
   RunResult r;
   r.name = s.name;

@@ -218,6 +218,13 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
   }
   s.actuation = r.text("actuation", "sea");
   s.mixer = number_map(r, "mixer");
+  if (r.has("mixer_from_stand")) {
+    // Relative to the scenario's folder, else to the working directory (a fresh stand run).
+    const std::filesystem::path given = r.text("mixer_from_stand", "");
+    s.mixer_from_stand = given.is_absolute() || std::filesystem::exists(dir / given) ? dir / given : given;
+    if (!std::filesystem::exists(s.mixer_from_stand))
+      r.fail(r.get("mixer_from_stand"), "stand result not found: " + s.mixer_from_stand.string());
+  }
   s.control = number_map(r, "control");
   s.control_mode = r.text("control_mode", "position", {"position", "attitude"});
   s.duration_s = r.number("duration", 10, 0.01, 3600);

@@ -58,6 +58,9 @@ struct Scenario {
   std::map<std::string, std::map<std::string, double>> effects;  // inline overlay
   std::string actuation = "sea";               // mixer plugin name
   std::map<std::string, double> mixer;         // plugin config overrides
+  // `hongsim stand` output (stand.json): its K_a and gamma0 at the throttle nearest hover
+  // replace the MJCF's mixer.K_a / mixer.gamma0_deg (the scenario's `mixer:` still wins).
+  std::filesystem::path mixer_from_stand;
   std::map<std::string, double> control;       // PX4 parameter overrides
   std::string control_mode = "position";       // position | attitude
   std::string start = "ground";                // ground | pedestal | air
