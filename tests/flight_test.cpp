@@ -54,7 +54,8 @@ double metric(const RunResult& r, const std::string& id) {
 }
 
 // Issue 3: closed-loop hover holds +-2 cm for 10 s in still air, for SEA and CEA. Measured
-// 1.0 cm max for both (seed 1), so the 2 cm bound leaves the margin the issue asks for.
+// (seed 1, session 2, with the 2 mm centre-of-mass offset the integrators trim): 0.6 cm max
+// for SEA, 1.5 cm for CEA, whose elevons carry the trim and the pitch loop.
 class HoverHolds : public testing::TestWithParam<const char*> {};
 
 TEST_P(HoverHolds, WithinTwoCentimetres) {
