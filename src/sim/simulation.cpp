@@ -129,6 +129,7 @@ void Simulation::step2() {
   std::copy(saved_qfrc_.begin(), saved_qfrc_.end(), d->qfrc_applied);
   if (acc_sensors_due()) mj_sensorAcc(m, d);
   mj_checkAcc(m, d);
+  if (m->opt.enableflags & mjENBL_FWDINV) mj_compareFwdInv(m, d);
   if (explicit_damping_) {
     // mj_Euler without damping is MuJoCo's explicit branch; the damping force is in qfrc_passive.
     std::fill(m->dof_damping, m->dof_damping + nv, 0.0);
