@@ -165,14 +165,22 @@ class Figure8Case final : public BenchCase {
   std::unique_ptr<FlightRig> rig_;
 };
 
-const char* const kBenchModels = "stand, hong_he, figure8_sea, figure8_cea";
+const std::array<const char*, 4> kBenchModels = {"stand", "hong_he", "figure8_sea", "figure8_cea"};
+
+void check_known(const std::string& name) {
+  std::string known;
+  for (const char* k : kBenchModels) {
+    if (name == k) return;
+    known += known.empty() ? k : std::string(", ") + k;
+  }
+  throw std::runtime_error("bench: unknown model '" + name + "' (known: " + known + ")");
+}
 
 std::unique_ptr<BenchCase> make_case(const std::string& name, const BenchOptions& o) {
+  check_known(name);
   if (name == "stand") return std::make_unique<StandCase>(o);
   if (name == "hong_he") return std::make_unique<HongHeCase>(o);
-  if (name == "figure8_sea") return std::make_unique<Figure8Case>("sea");
-  if (name == "figure8_cea") return std::make_unique<Figure8Case>("cea");
-  throw std::runtime_error("bench: unknown model '" + name + "' (known: " + kBenchModels + ")");
+  return std::make_unique<Figure8Case>(name.substr(std::string("figure8_").size()));
 }
 
 // The timed loops. Kept free of anything but the stepping itself. Returns the number of
@@ -376,9 +384,7 @@ double peak_rss_mb() {
 
 std::vector<BenchResult> run_bench(const BenchOptions& o) {
   if (!(o.seconds > 0) && o.steps <= 0) throw std::runtime_error("bench: --seconds must be > 0");
-  for (const std::string& name : o.models)
-    if (name != "stand" && name != "hong_he" && name != "figure8_sea" && name != "figure8_cea")
-      throw std::runtime_error("bench: unknown model '" + name + "' (known: " + kBenchModels + ")");
+  for (const std::string& name : o.models) check_known(name);
   std::vector<BenchResult> out;
   const double baseline = peak_rss_mb();
   for (const std::string& name : o.models) {
