@@ -101,6 +101,30 @@ TEST(IoPlot, WritesPngOfRequestedSizeAndNoTempFiles) {
   EXPECT_EQ(entries(png.parent_path()), std::vector<std::string>{"step.png"});
 }
 
+TEST(IoPlot, ThreeDimensionalPlotNeedsAThirdCoordinatePerSeries) {
+  ScratchDir dir("three_d");
+  PlotSpec spec;
+  spec.title = "helix";
+  spec.xlabel = "x (m)";
+  spec.ylabel = "y (m)";
+  spec.zlabel = "z (m)";
+  spec.width = 500;
+  spec.height = 400;
+  Series helix{"helix", {}, {}, "lines"};
+  std::vector<double> z;
+  for (int i = 0; i < 100; ++i) {
+    helix.x.push_back(std::cos(0.1 * i));
+    helix.y.push_back(std::sin(0.1 * i));
+    z.push_back(0.01 * i);
+  }
+  spec.series = {helix};
+  const fs::path png = dir.path / "helix.png";
+  EXPECT_NE(error_of([&] { plot_png(png, spec); }).find("z has 0"), std::string::npos);
+  spec.z = {z};
+  plot_png(png, spec);
+  EXPECT_EQ(png_size(png).width, 500u);
+}
+
 TEST(IoPlot, LogScalesAndRanges) {
   ScratchDir dir("log");
   PlotSpec spec;

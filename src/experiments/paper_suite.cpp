@@ -91,6 +91,14 @@ void write_figures(const std::filesystem::path& dir, const std::map<std::string,
     const io::FlightLog& cea = logs.at("figure8_cea");
     top.series.push_back({"CEA", cea.column("pos_x"), cea.column("pos_y"), "lines"});
     io::plot_png(fig / "figure8_top_view.png", top);
+
+    io::PlotSpec view3d = top;
+    view3d.title = "Figure of eight in 3-D";
+    view3d.zlabel = "z (m)";
+    view3d.width = 900;
+    view3d.z = {sea.column("sp_pos_z"), sea.column("pos_z"), cea.column("pos_z")};
+    view3d.zrange = std::make_pair(0.0, 1.5);  // from the floor
+    io::plot_png(fig / "figure8_3d.png", view3d);
   }
 }
 
@@ -250,7 +258,7 @@ PaperResult run_paper_suite(const PaperOptions& o) {
        << (r.error.empty() ? fmt(100 * r.elevon_saturated_fraction, 1) + " %" : "failed: " + r.error) << " |\n";
   md << "\n## Figures\n\n";
   for (const char* f : {"takeoff_att_pitch_error", "takeoff_pos_x_error", "takeoff_pos_pitch_error",
-                        "figure8_top_view", "figure8_position_error_box", "figure8_yaw_error_box",
+                        "figure8_top_view", "figure8_3d", "figure8_position_error_box", "figure8_yaw_error_box",
                         "wind_hover_x_error", "wind_hover_pitch_error", "wind_step_x_yaw_error",
                         "wind_step_y_yaw_error", "transition_pitch", "transition_speed"})
     if (std::filesystem::exists(o.out_dir / "figures" / (std::string(f) + ".png")))

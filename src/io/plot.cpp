@@ -72,6 +72,11 @@ void validate(const std::filesystem::path& png, const PlotSpec& spec) {
       fail(png, panel + ", series '" + s.label + "': x has " + std::to_string(s.x.size()) +
                     " values, y has " + std::to_string(s.y.size()));
     }
+    const std::size_t index = static_cast<std::size_t>(&s - spec.series.data());
+    if (!spec.zlabel.empty() && (index >= spec.z.size() || spec.z[index].size() != s.x.size())) {
+      fail(png, panel + ", series '" + s.label + "': 3-D plot, x has " + std::to_string(s.x.size()) +
+                    " values, z has " + std::to_string(index < spec.z.size() ? spec.z[index].size() : 0));
+    }
     if (!style_options(s.style)) {
       fail(png, panel + ", series '" + s.label + "': unknown style '" + s.style +
                     "' (lines, points, linespoints, steps)");
@@ -81,7 +86,7 @@ void validate(const std::filesystem::path& png, const PlotSpec& spec) {
     }
   }
   if (!any_point) fail(png, panel + ": no finite data points");
-  for (const auto& range : {spec.xrange, spec.yrange}) {
+  for (const auto& range : {spec.xrange, spec.yrange, spec.zrange}) {
     if (range && !(std::isfinite(range->first) && std::isfinite(range->second) &&
                    range->first != range->second)) {
       fail(png, panel + ": axis range must be two different finite numbers");
@@ -97,10 +102,15 @@ void append_data_blocks(std::string& script, const PlotSpec& spec, std::size_t p
   for (std::size_t i = 0; i < spec.series.size(); ++i) {
     const Series& s = spec.series[i];
     script += block_name(panel, i) + " << EOD\n";
+    const bool three_d = !spec.zlabel.empty();
     for (std::size_t k = 0; k < s.x.size(); ++k) {
       append_number(script, s.x[k]);
       script += ' ';
       append_number(script, s.y[k]);
+      if (three_d) {
+        script += ' ';
+        append_number(script, spec.z[i][k]);
+      }
       script += '\n';
     }
     script += "EOD\n";
@@ -133,11 +143,20 @@ void append_panel(std::string& script, const PlotSpec& spec, std::size_t panel) 
   if (spec.logy) script += "set logscale y\n";
   append_range(script, "x", spec.xrange);
   append_range(script, "y", spec.yrange);
-  script += "plot ";
+  const bool three_d = !spec.zlabel.empty();
+  if (three_d) {
+    // One scale on all three axes: a flight path's height changes look as large as they are.
+    script += "set zlabel " + quote(spec.zlabel) + " rotate parallel\nset view equal xyz\nset ticslevel 0\n"
+              "set key inside top right\n";
+    append_range(script, "z", spec.zrange);
+  } else {
+    script += "unset zlabel\nset view noequal\nset key below\n";
+  }
+  script += three_d ? "splot " : "plot ";
   for (std::size_t i = 0; i < spec.series.size(); ++i) {
     const Series& s = spec.series[i];
     if (i > 0) script += ", \\\n     ";
-    script += block_name(panel, i) + " using 1:2 with " + style_options(s.style);
+    script += block_name(panel, i) + (three_d ? " using 1:2:3 with " : " using 1:2 with ") + style_options(s.style);
     script += s.label.empty() ? std::string(" notitle") : " title " + quote(s.label);
   }
   script += "\n";

@@ -22,6 +22,11 @@ struct Series {
 
 struct PlotSpec {
   std::string title, xlabel, ylabel;
+  // Non-empty: a 3-D plot (gnuplot splot, equal x/y scales); z[i] is series[i]'s third
+  // coordinate, as long as its x.
+  std::string zlabel;
+  std::vector<std::vector<double>> z;
+  std::optional<std::pair<double, double>> zrange;
   std::vector<Series> series;
   int width = 900, height = 600;  // pixels; in a grid, the size of one cell
   bool logx = false, logy = false;
