@@ -13,10 +13,10 @@ comparisons:
        CEA (2.1 deg). The ratio the issue asks for (CEA ground over CEA pedestal and SEA) holds: 4.2x and 2.8x."}
   - {id: takeoff_pos.x_err_max_m, metric: x_err_max_m, sea: takeoff_pos_sea.yaml, cea: takeoff_pos_cea.yaml,
      paper_sea: 0.04, paper_cea: 0.79, better: sea_lower, sea_over_cea_max: 0.15,
-     why: "The near-ground pitch disturbance (centre-of-mass offset 2 mm + ground_pitch_disturbance 1 % T D) is
-       an estimate; with it SEA's error is 19 % of CEA's (paper 5 %), both an order of magnitude smaller than
-       the paper's, because the position controller's take-off ramp lifts the vehicle out of ground effect
-       (h/D > 0.3) within ~0.3 s."}
+     why: "SEA's error is 14 % of CEA's (0.8 vs 6.0 cm; paper 5 %), both an order of magnitude smaller than the
+       paper's: the near-ground pitch disturbance (centre-of-mass offset 2 mm + ground_pitch_disturbance
+       1 % T D) is an estimate, and the take-off ramp lifts the vehicle out of ground effect (h/D > 0.3)
+       within ~0.3 s."}
   - {id: takeoff_pos.pitch_err_max_deg, metric: pitch_err_max_deg, sea: takeoff_pos_sea.yaml, cea: takeoff_pos_cea.yaml,
      paper_sea: null, paper_cea: 14.7, better: sea_lower}
   - {id: figure8.pos_err_median_cm, metric: pos_err_median_cm, sea: figure8_sea.yaml, cea: figure8_cea.yaml,
@@ -35,17 +35,17 @@ comparisons:
      paper_sea: 1.77, paper_cea: 3.83, better: sea_lower,
      why: "The modelled fans push the wing with 4.5 N (0.52 N m nose moment) at 4.5 m/s. CEA holds pitch with
        both elevons at ~18 deg, whose lift (normal to the wing, along body x) cancels much of the push: it
-       needs 3-4 deg of tilt. SEA holds pitch with the cyclic, which makes no body-x force, and must tilt 12
-       deg; the velocity loop's integral (MPC_XY_VEL_I_ACC 0.6) takes seconds to remove the resulting 0.47 m
-       offset. The paper's errors (< 8 cm) imply a far smaller push on the real aircraft."}
+       tilts 3.5 deg. SEA holds pitch with the cyclic, which makes no body-x force, and must tilt 12 deg,
+       so the push displaces it further before its position loop (integral MPC_XY_VEL_I_ACC 0.6) takes it
+       back. The paper's errors (< 8 cm) imply a far smaller push on the real aircraft."}
   - {id: wind_hover.x_err_max_cm, metric: x_err_max_cm, sea: wind_hover_sea.yaml, cea: wind_hover_cea.yaml,
      paper_sea: 6.60, paper_cea: 7.92, better: sea_lower,
      why: "As for the median: CEA's deflected elevons counter the fan's push directly, SEA must tilt."}
   - {id: wind_hover.pitch_err_median_deg, metric: pitch_err_median_deg, sea: wind_hover_sea.yaml, cea: wind_hover_cea.yaml,
      paper_sea: 1.32, paper_cea: 1.09, better: sea_higher,
      why: "The fans' 0.52 N m takes ~78 % of the elevons' 0.67 N m, so CEA tracks pitch with little margin
-       (median error 1.5 deg) while the cyclic (1.0 N m) has plenty; in the paper the two were close (1.1 vs
-       1.3 deg), consistent with a smaller fan load there."}
+       (median error 1.4 deg) while the cyclic (1.0 N m) has plenty (0.7 deg); in the paper the two were close
+       (1.1 vs 1.3 deg), consistent with a smaller fan load there."}
   - {id: wind_hover.pitch_err_max_deg, metric: pitch_err_max_deg, sea: wind_hover_sea.yaml, cea: wind_hover_cea.yaml,
      paper_sea: 4.08, paper_cea: 5.78, better: sea_lower}
   - {id: wind_step_x.yaw_err_max_deg, metric: yaw_err_max_deg, sea: wind_step_x_sea.yaml, cea: wind_step_x_cea.yaml,

@@ -130,10 +130,15 @@ TEST(Scenario, UnknownMixerNameListsTheAvailableOnes) {
 }
 
 TEST(Scenario, EveryBundledScenarioLoads) {
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios")) {
-    if (entry.path().extension() != ".yaml" || entry.path().filename() == "paper.yaml") continue;
-    EXPECT_NO_THROW(load_scenario(entry.path())) << entry.path();
-  }
+  // Experiments and the tuning tasks; common/ holds fragments that only load as bases.
+  int loaded = 0;
+  for (const char* folder : {"scenarios", "scenarios/tuning"})
+    for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(HONGSIM_SOURCE_DIR) / folder)) {
+      if (entry.path().extension() != ".yaml" || entry.path().filename() == "paper.yaml") continue;
+      EXPECT_NO_THROW(load_scenario(entry.path())) << entry.path();
+      ++loaded;
+    }
+  EXPECT_GE(loaded, 26);
 }
 
 }  // namespace

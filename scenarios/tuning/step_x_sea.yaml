@@ -1,0 +1,2 @@
+base: [../common/sea.yaml, step_x.yaml]
+name: tuning_step_x_sea
