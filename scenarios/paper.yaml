@@ -6,11 +6,12 @@ comparisons:
      cea: takeoff_att_cea_ground.yaml, paper_sea: 1.4, paper_cea: 8.6, better: sea_lower, cea_over_sea_min: 2.5}
   - {id: takeoff_att.pitch_err_max_deg_cea_pedestal, metric: pitch_err_max_deg, sea: takeoff_att_sea_ground.yaml,
      cea: takeoff_att_cea_pedestal.yaml, paper_sea: 1.4, paper_cea: 2.1, better: sea_lower,
-     why: "On the pedestal the elevons keep their full slipstream authority and the lift-off is clean, so CEA's
-       error is small; SEA's comes from the cyclic moment during the collective ramp: the stand measures
-       K_a = 2.0 N m at 40 % of hover thrust against the 5.0 the mixer assumes (calibrated at hover), so before
-       lift-off the cyclic delivers less than commanded. The paper's SEA (1.4 deg) is also close to its pedestal
-       CEA (2.1 deg). The ratio the issue asks for (CEA ground over CEA pedestal and SEA) holds: 4.2x and 2.8x."}
+     why: "SEA takes off from the floor, where the ground pitch disturbance (1 % T D) acts at lift-off, and
+       CEA here from the pedestal, where it has decayed (h/D ~ 0.9) and only the 2 mm centre-of-mass offset
+       remains. Both maxima fall at lift-off (SEA t = 2.38 s, CEA 2.48 s, thrust 25 N, K_a at its hover value):
+       SEA rejects the larger disturbance to 0.59 deg against CEA-on-the-ground's 1.63, but not below the
+       undisturbed pedestal case's 0.39. The paper's SEA (1.4) beat its pedestal CEA (2.1); the disturbance
+       magnitudes here are estimates. The ratios the issue asks for hold: CEA ground 4.2x pedestal, 2.8x SEA."}
   - {id: takeoff_pos.x_err_max_m, metric: x_err_max_m, sea: takeoff_pos_sea.yaml, cea: takeoff_pos_cea.yaml,
      paper_sea: 0.04, paper_cea: 0.79, better: sea_lower, sea_over_cea_max: 0.15,
      why: "SEA's error is 14 % of CEA's (0.8 vs 6.0 cm; paper 5 %), both an order of magnitude smaller than the
