@@ -45,7 +45,7 @@ comparisons:
   - {id: wind_hover.pitch_err_median_deg, metric: pitch_err_median_deg, sea: wind_hover_sea.yaml, cea: wind_hover_cea.yaml,
      paper_sea: 1.32, paper_cea: 1.09, better: sea_higher,
      why: "The fans' 0.52 N m takes ~78 % of the elevons' 0.67 N m, so CEA tracks pitch with little margin
-       (median error 1.4 deg) while the cyclic (1.0 N m) has plenty (0.7 deg); in the paper the two were close
+       (median error 1.4 deg) while the cyclic (1.0 N m) has plenty (0.6 deg); in the paper the two were close
        (1.1 vs 1.3 deg), consistent with a smaller fan load there."}
   - {id: wind_hover.pitch_err_max_deg, metric: pitch_err_max_deg, sea: wind_hover_sea.yaml, cea: wind_hover_cea.yaml,
      paper_sea: 4.08, paper_cea: 5.78, better: sea_lower}

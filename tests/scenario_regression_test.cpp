@@ -34,7 +34,8 @@ struct ShortRun {
   std::vector<Expected> expected;
 };
 
-// Measured 2026-12-13 (session 2, position gains tuned on scenarios/tuning/step_x).
+// Measured 2026-12-13 (session 2, position gains tuned on scenarios/tuning/step_x, fans
+// spinning up over 2 s).
 const std::vector<ShortRun> kRuns = {
     {"takeoff_att_sea_ground", 4, {{"pitch_err_max_deg", 0.5865, 0.0073}}},
     {"takeoff_att_cea_ground", 4, {{"pitch_err_max_deg", 1.6245, 0.0191}}},
@@ -43,12 +44,12 @@ const std::vector<ShortRun> kRuns = {
     {"takeoff_pos_cea", 5, {{"x_err_max_m", 0.0597, 0.0048}, {"pitch_err_max_deg", 4.8483, 0.4301}}},
     {"figure8_sea", 12, {{"pos_err_median_cm", 4.6013, 0.0476}, {"yaw_err_median_deg", 4.5835, 0.0821}}},
     {"figure8_cea", 12, {{"pos_err_median_cm", 12.0607, 0.1427}, {"yaw_err_median_deg", 4.3250, 0.0445}}},
-    {"wind_hover_sea", 10, {{"x_err_median_cm", 13.9892, 0.1262}, {"pitch_err_max_deg", 6.9705, 0.4471}}},
-    {"wind_hover_cea", 10, {{"x_err_median_cm", 7.3253, 0.1860}, {"pitch_err_max_deg", 9.4239, 0.4782}}},
-    {"wind_step_x_sea", 18, {{"yaw_err_max_deg", 6.3739, 0.2740}, {"roll_err_max_deg", 3.9117, 0.3659}}},
-    {"wind_step_x_cea", 18, {{"yaw_err_max_deg", 112.9556, 4.5115}, {"roll_err_max_deg", 42.4840, 2.9030}}},
-    {"wind_step_y_sea", 18, {{"yaw_err_max_deg", 11.0365, 1.1412}}},
-    {"wind_step_y_cea", 18, {{"yaw_err_max_deg", 22.0640, 1.9466}}},
+    {"wind_hover_sea", 10, {{"x_err_median_cm", 13.7774, 0.1499}, {"pitch_err_max_deg", 2.9862, 0.2573}}},
+    {"wind_hover_cea", 10, {{"x_err_median_cm", 7.2536, 0.2551}, {"pitch_err_max_deg", 3.6773, 0.3781}}},
+    {"wind_step_x_sea", 18, {{"yaw_err_max_deg", 6.3756, 0.2573}, {"roll_err_max_deg", 3.8286, 0.3899}}},
+    {"wind_step_x_cea", 18, {{"yaw_err_max_deg", 99.5299, 18.8825}, {"roll_err_max_deg", 37.1028, 4.7646}}},
+    {"wind_step_y_sea", 18, {{"yaw_err_max_deg", 11.2708, 1.3917}}},
+    {"wind_step_y_cea", 18, {{"yaw_err_max_deg", 23.1863, 1.1653}}},
     {"transition_sea", 7, {{"pitch_min_deg", -89.9775, 0.0060}, {"speed_max_m_s", 21.2216, 0.0299}}},
 };
 

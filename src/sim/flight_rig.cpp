@@ -121,6 +121,7 @@ FlightRig::FlightRig(const Scenario& s, std::uint64_t seed) : sim_(scenario_mode
     FanJet jet = calibrated_fan_jet(f.position_W, f.direction_W, f.diameter, f.speed_at_1m, 1.0);
     jet.t_on_s = f.on_s <= 0 ? 0.0 : t0_ + f.on_s;  // on at flight time 0: blowing through the pre-roll
     jet.t_off_s = t0_ + f.off_s;
+    jet.ramp_s = f.ramp_s;
     fans_.add(jet);
   }
   sim_.set_wind(&fans_);

@@ -281,6 +281,7 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
       fan.diameter = fr.number("diameter", fan.diameter, 0.05, 3);
       fan.on_s = fr.number("on", 0, 0);
       fan.off_s = fr.number("off", 1e9, 0);
+      fan.ramp_s = fr.number("ramp", fan.ramp_s, 0, 30);
       fr.finish();
       s.fans.push_back(fan);
     }

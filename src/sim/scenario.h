@@ -18,6 +18,9 @@ struct FanSpec {
   double speed_at_1m = 4.5;                    // m/s on the axis, 1 m from the exit (paper)
   double diameter = 0.4;                       // m, exit diameter
   double on_s = 0, off_s = 1e9;                // switched on/off at these times
+  // Spin-up/down: the exit velocity ramps over this long. Estimate: a 0.45 m AC desk fan
+  // (shaded-pole or PSC motor driving ~0.3 kg of blades) reaches full speed in 2-3 s.
+  double ramp_s = 2.0;
 };
 
 struct Waypoint {
