@@ -65,7 +65,8 @@ comparisons:
        thrust) saturates the motors, and the vehicle overspeeds. A slower pitch ramp does not help, it
        fails earlier: at 10 deg/s pitch runs away at -44 deg and 7 m/s, at 5 deg/s at -33 deg and 6 m/s
        (0.94 N m demanded), because at small pitch the stalled wing meets the flow nearly broadside with
-       its normal force near mid-chord, ~11 cm behind the centre of mass."}
+       its normal force near mid-chord, ~11 cm behind the centre of mass. Allowing the cyclic more
+       amplitude (mixer.A_max 0.2 or 0.3, past the stand's linear range) does not save it either."}
   - {id: transition.speed_max_m_s, metric: speed_max_m_s, sea: transition_sea.yaml, paper_sea: 9.6, sea_min: 9.0,
      why: "Reached, but past the paper's 9.6 m/s: see transition.pitch_min_deg."}
   - {id: transition.roll_err_max_deg, metric: roll_err_max_deg, sea: transition_sea.yaml, paper_sea: 5.3}
