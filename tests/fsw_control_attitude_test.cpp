@@ -12,6 +12,7 @@
 #include "fsw/control/rate_control.h"
 #include "fsw/control/throttle_ramp.h"
 #include "fsw/frames.h"
+#include "support/rigid_body.h"
 
 namespace hongsim::control {
 namespace {
@@ -19,24 +20,12 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
+using testing_support::hong_he_inertia;
+using testing_support::RigidBody;
 
 constexpr double kDt = 1e-3;
 constexpr int kAttDecimation = 4;  // 250 Hz
 constexpr double kDeg = M_PI / 180.0;
-
-Matrix3d hong_he_inertia() { return Vector3d(0.1255, 0.0505, 0.0790).asDiagonal(); }
-
-struct RigidBody {
-  Matrix3d I;
-  Quaterniond q_NB = Quaterniond::Identity();
-  Vector3d w_B = Vector3d::Zero();
-  void step(const Vector3d& tau_B, double dt) {
-    w_B += I.ldlt().solve(tau_B - w_B.cross(I * w_B)) * dt;
-    const Vector3d th = w_B * dt;
-    const double a = th.norm();
-    if (a > 0.0) q_NB = (q_NB * Quaterniond(Eigen::AngleAxisd(a, th / a))).normalized();
-  }
-};
 
 // Angle between the body z axes (the tilt error) and the yaw error of q relative to q_d.
 double tilt_error(const Quaterniond& q, const Quaterniond& q_d) {

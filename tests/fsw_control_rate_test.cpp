@@ -8,6 +8,7 @@
 #include "fsw/control/control_params.h"
 #include "fsw/control/lowpass_filter.h"
 #include "fsw/control/rate_control.h"
+#include "support/rigid_body.h"
 
 namespace hongsim::control {
 namespace {
@@ -15,25 +16,11 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
+using testing_support::hong_he_inertia;
+using testing_support::RigidBody;
 
 constexpr double kDt = 1e-3;  // 1 kHz plant and controller
 const char* const kAxis[3] = {"roll", "pitch", "yaw"};
-
-// Hong He's body inertia from the MuJoCo model (body axes, about the centre of mass).
-Matrix3d hong_he_inertia() { return Vector3d(0.1255, 0.0505, 0.0790).asDiagonal(); }
-
-struct RigidBody {
-  Matrix3d I;
-  Quaterniond q_NB = Quaterniond::Identity();
-  Vector3d w_B = Vector3d::Zero();
-  // Semi-implicit Euler: rate first, then attitude with the new rate.
-  void step(const Vector3d& tau_B, double dt) {
-    w_B += I.ldlt().solve(tau_B - w_B.cross(I * w_B)) * dt;
-    const Vector3d th = w_B * dt;
-    const double a = th.norm();
-    if (a > 0.0) q_NB = (q_NB * Quaterniond(Eigen::AngleAxisd(a, th / a))).normalized();
-  }
-};
 
 struct StepMetrics {
   double t90 = NAN;       // first time at or above 90 % of the step [s]

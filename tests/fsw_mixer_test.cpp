@@ -25,9 +25,12 @@
 #include "physics/rotor_geometry.h"
 #include "sim/model.h"
 #include "support/alloc_counter.h"
+#include "support/error_of.h"
 
 namespace hongsim {
 namespace {
+
+using hongsim::testing_support::error_of;
 
 namespace fs = std::filesystem;
 
@@ -112,15 +115,6 @@ bool same(const hsMixerOutput& a, const hsMixerOutput& b) {
 }
 
 double wrap(double a) { return std::remainder(a, 2 * M_PI); }
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
 
 fs::path fixture_dir() { return default_plugin_dir() / "testing"; }
 

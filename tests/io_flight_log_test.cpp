@@ -19,6 +19,7 @@
 
 #include "support/alloc_counter.h"
 #include "support/scratch_dir.h"
+#include "support/error_of.h"
 
 namespace fs = std::filesystem;
 using hongsim::io::CsvLogWriter;
@@ -30,6 +31,8 @@ using hongsim::io::require_columns;
 
 namespace {
 
+using hongsim::testing_support::error_of;
+
 using hongsim::testing_support::ScratchDir;
 using hongsim::testing_support::slurp;
 
@@ -38,16 +41,6 @@ void write_text(const fs::path& p, const std::string& text) {
 }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 std::string join(const std::vector<std::string>& names) {
   std::string s;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 #include "support/scratch_dir.h"
+#include "support/error_of.h"
 
 namespace fs = std::filesystem;
 using hongsim::io::box_stats;
@@ -25,6 +26,8 @@ using hongsim::io::PlotSpec;
 using hongsim::io::Series;
 
 namespace {
+
+using hongsim::testing_support::error_of;
 
 using hongsim::testing_support::ScratchDir;
 using hongsim::testing_support::slurp;
@@ -54,16 +57,6 @@ std::vector<std::string> entries(const fs::path& dir) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
   return names;
-}
-
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 PlotSpec sine_spec() {

@@ -10,23 +10,14 @@
 #include "sim/params.h"
 #include "sim/simulation.h"
 #include "support/temp_mjcf.h"
+#include "support/error_of.h"
 
 namespace hongsim {
 namespace {
 
-using test::TempMjcfDir;
+using hongsim::testing_support::error_of;
 
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  } catch (...) {
-    return "<exception that is not a std::runtime_error>";
-  }
-  return "<no error>";
-}
+using test::TempMjcfDir;
 
 // A minimal model carrying only the given <custom> numerics.
 std::string custom_model(const std::string& numerics) {

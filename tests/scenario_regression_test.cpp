@@ -53,6 +53,9 @@ const std::vector<ShortRun> kRuns = {
     {"transition_sea", 7, {{"pitch_min_deg", -89.9775, 0.0060}, {"speed_max_m_s", 21.2216, 0.0299}}},
 };
 
+// 4 standard deviations of the seed spread or 1 % of the value.
+double tolerance(const Expected& e) { return std::max(4 * e.sd, 0.01 * std::fabs(e.value)); }
+
 std::map<std::string, double> fly(const ShortRun& c) {
   Scenario s = load_scenario(std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios" / (std::string(c.scenario) + ".yaml"),
                              {"duration=" + std::to_string(c.duration_s)});
@@ -77,8 +80,7 @@ TEST_P(ShortScenario, MatchesItsMeasuredValues) {
   const std::map<std::string, double> got = fly(c);
   for (const Expected& e : c.expected) {
     ASSERT_TRUE(got.count(e.metric)) << e.metric;
-    const double tol = std::max(4 * e.sd, 0.01 * std::fabs(e.value));
-    EXPECT_NEAR(got.at(e.metric), e.value, tol) << c.scenario << " " << e.metric;
+    EXPECT_NEAR(got.at(e.metric), e.value, tolerance(e)) << c.scenario << " " << e.metric;
   }
 }
 
@@ -93,10 +95,7 @@ TEST(ShortScenarioDirections, SeaBeatsCeaWhereThePaperSaysAndTheSimulationAgrees
     for (const ShortRun& r : kRuns)
       if (std::string(r.scenario) == scenario)
         for (const Expected& e : r.expected)
-          if (std::string(e.metric) == metric) {
-            const double tol = std::max(4 * e.sd, 0.01 * std::fabs(e.value));
-            return Band{e.value - tol, e.value + tol};
-          }
+          if (std::string(e.metric) == metric) return Band{e.value - tolerance(e), e.value + tolerance(e)};
     ADD_FAILURE() << scenario << " " << metric;
     return Band{0, 0};
   };

@@ -34,16 +34,7 @@ MixerParams parse(ConfigReader& r) {
 
 void* create(const hsConfig* config) { return hongsim::mixer::create_mixer(config, "cea", parse); }
 
-const hsPlugin kPlugin = {
-    HS_PLUGIN_ABI_VERSION,
-    "cea",
-    kConfigKeys,
-    static_cast<int>(sizeof kConfigKeys / sizeof kConfigKeys[0]),
-    create,
-    hongsim::mixer::destroy_mixer,
-    hongsim::mixer::reset_mixer,
-    hongsim::mixer::step_mixer,
-};
+const hsPlugin kPlugin = hongsim::mixer::mixer_descriptor("cea", kConfigKeys, create);
 
 }  // namespace
 

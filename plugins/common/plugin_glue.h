@@ -3,6 +3,7 @@
 // (errors go back to the host through hsConfigError, naming key, value and valid range),
 // and the C entry points around a DualRotorElevonMixer. No C++ exception crosses the ABI.
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -103,6 +104,14 @@ inline void destroy_mixer(void* instance) { delete static_cast<DualRotorElevonMi
 inline void reset_mixer(void* instance) { static_cast<DualRotorElevonMixer*>(instance)->reset(); }
 inline void step_mixer(void* instance, const hsMixerInput* in, hsMixerOutput* out) {
   static_cast<const DualRotorElevonMixer*>(instance)->step(*in, *out);
+}
+
+// The descriptor of a DualRotorElevonMixer plugin: only the name, the keys and the parser
+// (inside `create`) differ between SEA and CEA.
+template <std::size_t N>
+constexpr hsPlugin mixer_descriptor(const char* name, const char* const (&keys)[N],
+                                    void* (*create)(const hsConfig*)) {
+  return {HS_PLUGIN_ABI_VERSION, name, keys, static_cast<int>(N), create, destroy_mixer, reset_mixer, step_mixer};
 }
 
 }  // namespace hongsim::mixer

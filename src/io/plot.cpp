@@ -67,12 +67,12 @@ void validate(const std::filesystem::path& png, const PlotSpec& spec) {
   const std::string panel = spec.title.empty() ? "plot" : "plot '" + spec.title + "'";
   if (spec.width <= 0 || spec.height <= 0) fail(png, panel + ": width and height must be > 0");
   bool any_point = false;
-  for (const Series& s : spec.series) {
+  for (std::size_t index = 0; index < spec.series.size(); ++index) {
+    const Series& s = spec.series[index];
     if (s.x.size() != s.y.size()) {
       fail(png, panel + ", series '" + s.label + "': x has " + std::to_string(s.x.size()) +
                     " values, y has " + std::to_string(s.y.size()));
     }
-    const std::size_t index = static_cast<std::size_t>(&s - spec.series.data());
     if (!spec.zlabel.empty() && (index >= spec.z.size() || spec.z[index].size() != s.x.size())) {
       fail(png, panel + ", series '" + s.label + "': 3-D plot, x has " + std::to_string(s.x.size()) +
                     " values, z has " + std::to_string(index < spec.z.size() ? spec.z[index].size() : 0));
