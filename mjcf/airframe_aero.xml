@@ -20,6 +20,16 @@
          carry 0.06/0.28 of the section's angle change; the wing's 0.22 m chord the rest:
          (0.45 * 0.28 - 0.06) / 0.22 = 0.30. -->
     <numeric name="wing_aero.flap_carryover" data="0.30"/>
+    <!-- Section load (session 3): the elevon is the aft 21 % of the wing-plus-elevon section, not
+         a plate of its own. Of the lift from the section's angle of attack it carries the
+         thin-airfoil share (4.5 % of the section's on 21 % of its chord: 0.21 of the mean load
+         per unit chord), moving to a plate's even load after stall; the wing strips ahead carry
+         the rest over that part of the flap chord (physics/flap_load_share.h). The elevon's own
+         deflection keeps its load (K_e unchanged). 0: the elevon strips as independent plates
+         at the full local angle of attack, as until session 2: with the slipstream's cross flow
+         that put a third of the immersed section's normal force on the elevons, 0.25 m behind
+         the centre of mass (-0.69 of the -1.11 N m nose-down moment at -58 deg / 7 m/s). -->
+    <numeric name="wing_aero.flap_section_load" data="1"/>
 
     <!-- Main wing: span 1.07 m (paper Table I), chord 0.22 m, leading edge at body z 0.01
          (hong_he.xml geom main_wing, estimates from the photos). 24 strips of 4.5 cm: ~6

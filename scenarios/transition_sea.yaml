@@ -7,6 +7,10 @@ experiment: transition
 control_mode: position
 start: {on: air, position: [0, 0, 5.0], yaw_deg: 90}
 duration: 16
+# The paper's flight ended when the aircraft, still accelerating, reached 9.6 m/s; so does
+# this one. (Held on at -65 deg it keeps accelerating: past ~10 m/s the wing's nose-down
+# moment outgrows the cyclic, docs/flight.md.)
+stop_at_speed: 9.6
 trajectory:
   type: transition
   start: 2.0
@@ -15,7 +19,7 @@ trajectory:
   waypoints: [{t: 0, position: [0, 0, 5.0], yaw_deg: 90}]
 metrics:
   - {id: pitch_min_deg, signal: pitch, stat: min, from: 2, to: 16}
-  - {id: pitch_err_max_deg, signal: pitch_err, stat: max_abs, from: 6, to: 16}
+  - {id: pitch_err_max_deg, signal: pitch_err, stat: max_abs, from: 4.2, to: 16}
   - {id: speed_max_m_s, signal: speed, stat: max, from: 2, to: 16}
-  - {id: roll_err_max_deg, signal: roll_err, stat: max_abs, from: 4, to: 16}
-  - {id: yaw_err_max_deg, signal: yaw_err, stat: max_abs, from: 4, to: 16}
+  - {id: roll_err_max_deg, signal: roll_err, stat: max_abs, from: 2, to: 16}
+  - {id: yaw_err_max_deg, signal: yaw_err, stat: max_abs, from: 2, to: 16}

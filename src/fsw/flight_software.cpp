@@ -50,6 +50,7 @@ FlightSoftware::FlightSoftware(const Simulation& sim, const FlightSoftwareConfig
       position_(config.control.position, 1.0),
       attitude_(config.control.attitude),
       rates_(config.control.rate, config.rate_loop_hz, Eigen::Matrix3d::Identity()),
+      transition_thrust_(config.control.position, control::ThrustScale{}),
       mixer_(MixerPlugin::load(config.mixer, config.mixer_config)),
       imu_timer_(imu_.params().rate_hz),
       position_timer_(config.position_rate_hz),
@@ -60,6 +61,7 @@ FlightSoftware::FlightSoftware(const Simulation& sim, const FlightSoftwareConfig
   mass_ = m->body_subtreemass[airframe_body_];
   inertia_B_ = vehicle_inertia_B(m, airframe_body_);
   position_.set_vehicle(mass_);
+  transition_thrust_ = control::TransitionThrust(config_.control.position, position_.thrust_scale());
   rates_.set_inertia(inertia_B_);
   gyro_adr_ = m->sensor_adr[require_id(m, mjOBJ_SENSOR, "imu_gyro")];
   accel_adr_ = m->sensor_adr[require_id(m, mjOBJ_SENSOR, "imu_accel")];
@@ -88,7 +90,7 @@ void FlightSoftware::reset(double t0) {
   gyro_bias_estimate_B_ = Eigen::Vector3d(imu_.gyro_bias());
   telemetry_ = FswTelemetry{};
   start_altitude_ = std::nan("");
-  altitude_integral_ = 0;
+  transition_thrust_.reset();
 }
 
 void FlightSoftware::read_truth(const Simulation& sim, double t) {
@@ -113,21 +115,11 @@ void FlightSoftware::run_position(double t) {
     return;
   }
   if (setpoint_.altitude_hold) {
-    // Transition / fixed-wing flight: attitude commanded; thrust from a vertical-velocity PI
-    // loop (the position controller's MPC_Z_* gains) around the hover thrust, its feedback
-    // divided by the thrust axis' vertical share. Not the hover law m (g - a_z) / cos(tilt):
-    // that makes the thrust carry the whole weight while the wing takes it over as the speed
-    // builds (it saturated the motors and flew to 22 m/s). The integrator holds the trim.
+    // Transition / fixed-wing flight: attitude commanded, thrust for altitude
+    // (control/transition_thrust.h).
     const auto& g = config_.control.position;
-    const double dt = 1.0 / config_.position_rate_hz;
-    const double cos_tilt = std::max(0.3, tilt_cos(x.q_NB));
     const double e_vz = g.MPC_Z_P * (setpoint_.p_N.z() - x.p_N.z()) - x.v_N.z();  // NED, + down
-    const double f_max = scale.newtons(g.MPC_THR_MAX), f_min = 0.1 * mass_ * control::kOneG;
-    const double f_unclamped = mass_ * control::kOneG - mass_ * (g.MPC_Z_VEL_P_ACC * e_vz + altitude_integral_) / cos_tilt;
-    // Integrate only while the thrust is inside its limits, or when it brings it back in.
-    const double di = g.MPC_Z_VEL_I_ACC * e_vz * dt;
-    if ((f_unclamped < f_max || di > 0) && (f_unclamped > f_min || di < 0)) altitude_integral_ += di;
-    const double f = std::clamp(f_unclamped, f_min, f_max);
+    const double f = transition_thrust_.update(e_vz, tilt_cos(x.q_NB), 1.0 / config_.position_rate_hz);
     const Eigen::Quaterniond q_d = frames::quat_from_rpy(setpoint_.roll, setpoint_.pitch, setpoint_.yaw);
     attitude_.set_attitude_setpoint(q_d, f);
     return;

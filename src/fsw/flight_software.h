@@ -17,6 +17,7 @@
 #include "fsw/control/control_params.h"
 #include "fsw/control/position_control.h"
 #include "fsw/control/rate_control.h"
+#include "fsw/control/transition_thrust.h"
 #include "fsw/plugin_loader.h"
 #include "fsw/rate_timer.h"
 #include "fsw/rotor_angle_estimator.h"
@@ -84,6 +85,7 @@ class FlightSoftware {
   control::PositionControl position_;
   control::AttitudeControl attitude_;
   control::RateControl rates_;
+  control::TransitionThrust transition_thrust_;
   MixerPlugin mixer_;
   RateTimer imu_timer_, position_timer_, attitude_timer_, rate_timer_;
   Eigen::Vector3d rate_sp_B_{0, 0, 0};
@@ -93,7 +95,6 @@ class FlightSoftware {
   FswTelemetry telemetry_;
   double t0_ = 0;
   double start_altitude_ = 0;
-  double altitude_integral_ = 0;  // m/s^2, transition altitude loop
 };
 
 }  // namespace hongsim

@@ -26,10 +26,18 @@ LiftDrag airfoil_polar(const AirfoilPolarParams& p, double a) {
   const double s = std::sin(a), c = std::cos(a);
   const double cl_plate = p.cd90 * s * c;
   const double cd_plate = p.cd0 + p.cd90 * s * s;
-  // Logistic blend in |alpha| around the stall angle.
-  const double sigma = 1.0 / (1.0 + std::exp(-(std::fabs(a) - p.alpha_stall_rad) / p.stall_width_rad));
+  const double sigma = stall_weight(p, a);
   return {(1 - sigma) * cl_attached + sigma * cl_plate,
           (1 - sigma) * cd_attached + sigma * cd_plate};
+}
+
+double stall_weight(const AirfoilPolarParams& p, double a) {
+  return 1.0 / (1.0 + std::exp(-(std::fabs(a) - p.alpha_stall_rad) / p.stall_width_rad));
+}
+
+double flat_plate_centre_of_pressure(double alpha_rad) {
+  const double a = std::fabs(alpha_rad);
+  return a <= 0.5 * M_PI ? 0.325 + 0.175 * (2 * a / M_PI) : 1.0 - (0.325 + 0.175 * (2 * (M_PI - a) / M_PI));
 }
 
 AirfoilPolarTable::AirfoilPolarTable(const AirfoilPolarParams& p)

@@ -19,6 +19,13 @@ struct LiftDrag { double cl, cd; };
 
 // The analytic polar (exact, slower): used to build the table and by tests.
 LiftDrag airfoil_polar(const AirfoilPolarParams& p, double alpha_rad);
+// The polar's blend weight of the separated (flat-plate) regime: a logistic in |alpha|
+// around the stall angle.
+double stall_weight(const AirfoilPolarParams& p, double alpha_rad);
+// Centre of pressure of a flat plate, fraction of the chord from the leading edge: 0.325 c
+// just past stall to 0.5 c at 90 deg (Khan & Nahon's fit to plate data, as in PX4 SIH); in
+// reversed flow (|alpha| > 90 deg) measured from the trailing edge.
+double flat_plate_centre_of_pressure(double alpha_rad);
 
 class AirfoilPolarTable {
  public:

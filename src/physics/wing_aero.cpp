@@ -39,6 +39,11 @@ AirfoilPolarParams finite_span_polar(const mjModel* m, AeroSurface s, double* li
   return pp;
 }
 
+AirfoilPolarParams wing_section_polar(const mjModel* m) {
+  double slope = 0;
+  return finite_span_polar(m, AeroSurface::kWing, &slope);
+}
+
 // Explicit geometry must agree with the MJCF geom that draws the surface (when present).
 void check_geom(const mjModel* m, const char* geom, const std::string& what, double expected, int axis,
                 bool full_size, double offset = 0) {
@@ -54,11 +59,22 @@ void check_geom(const mjModel* m, const char* geom, const std::string& what, dou
   }
 }
 
-// Force of one strip for relative air velocity u (world), 1/2 rho S folded into h; x_cp =
-// centre of pressure, fraction of the chord from the leading edge.
+double wrap_angle(double a) { return a > M_PI ? a - 2 * M_PI : (a < -M_PI ? a + 2 * M_PI : a); }
+
+// How a strip's flow angle becomes lift beyond its plain polar.
+struct StripLoading {
+  double alpha_shift = 0;      // added to the flow angle: the flap carry-over ahead of an elevon
+  double flow_factor = 1;      // eta: cl = eta cl(alpha + shift) + (1 - eta) cl(reference)
+  double reference_alpha = 0;  // the angle whose lift is kept whole: the shift, or an elevon's
+                               // own deflection
+};
+
+// Force of one strip for relative air velocity u (world) at flow angle alpha_flow =
+// atan2(-u.n, u.c), 1/2 rho S folded into h; x_cp = centre of pressure, fraction of the chord
+// from the leading edge.
 inline void strip_force(const AirfoilPolarTable& polar, const CentreOfPressureTable& cop, double half_rho_area,
-                        const double u[3], const double c[3], const double n[3], double alpha_shift,
-                        double flow_lift_factor, double f[3], double* x_cp) {
+                        const double u[3], const double c[3], const double n[3], double alpha_flow,
+                        const StripLoading& load, double f[3], double* x_cp) {
   const double uc = dot3(u, c), un = dot3(u, n);
   const double v2 = uc * uc + un * un;
   if (v2 < 1e-12) {
@@ -66,12 +82,10 @@ inline void strip_force(const AirfoilPolarTable& polar, const CentreOfPressureTa
     *x_cp = 0.25;
     return;
   }
-  double alpha = fast_atan2(-un, uc) + alpha_shift;
-  if (alpha > M_PI) alpha -= 2 * M_PI;
-  if (alpha < -M_PI) alpha += 2 * M_PI;
+  const double alpha = wrap_angle(alpha_flow + load.alpha_shift);
   LiftDrag ld = polar(alpha);
-  // Only the flow angle's share of the lift scaled: cl = eta cl(a + shift) + (1 - eta) cl(shift).
-  if (flow_lift_factor != 1.0) ld.cl = flow_lift_factor * ld.cl + (1 - flow_lift_factor) * polar(alpha_shift).cl;
+  if (load.flow_factor != 1.0)
+    ld.cl = load.flow_factor * ld.cl + (1 - load.flow_factor) * polar(load.reference_alpha).cl;
   *x_cp = cop(alpha);
   const double k = half_rho_area * std::sqrt(v2);
   // Lift along (un c - uc n)/|u|, drag along (uc c + un n)/|u|.
@@ -85,14 +99,9 @@ inline void strip_force(const AirfoilPolarTable& polar, const CentreOfPressureTa
 CentreOfPressureTable::CentreOfPressureTable(const AirfoilPolarParams& p)
     : inv_step_((AirfoilPolarTable::kSize - 1) / (2 * M_PI)) {
   for (int i = 0; i < AirfoilPolarTable::kSize; ++i) {
-    const double a = std::fabs(-M_PI + i / inv_step_);
-    // The polar's blend weight of the separated (flat-plate) regime.
-    const double sigma = 1.0 / (1.0 + std::exp(-(a - p.alpha_stall_rad) / p.stall_width_rad));
-    // Flat plate: 0.325 c just past stall to 0.5 c at 90 deg (Khan & Nahon's fit to plate data,
-    // as in PX4 SIH); in reversed flow measured from the trailing edge.
-    const double plate = a <= 0.5 * M_PI ? 0.325 + 0.175 * (2 * a / M_PI)
-                                         : 1.0 - (0.325 + 0.175 * (2 * (M_PI - a) / M_PI));
-    x_[i] = (1 - sigma) * 0.25 + sigma * plate;
+    const double a = -M_PI + i / inv_step_;
+    const double sigma = stall_weight(p, a);
+    x_[i] = (1 - sigma) * 0.25 + sigma * flat_plate_centre_of_pressure(a);
   }
 }
 
@@ -103,6 +112,9 @@ WingAero::WingAero(const mjModel* m, StateLayout& layout, const BladeElementRoto
       airframe_body_(require_id(m, mjOBJ_BODY, "airframe")),
       rho_(param(m, "air.density")),
       flap_carryover_(param(m, "wing_aero.flap_carryover")),
+      flap_section_load_(param(m, "wing_aero.flap_section_load") != 0),
+      flap_share_(wing_section_polar(m), param(m, "wing_aero.wing.chord") /
+                                             (param(m, "wing_aero.wing.chord") + param(m, "wing_aero.elevon.chord"))),
       on_(effect_enabled(m, "wing_aero")),
       ground_effect_on_(effect_enabled(m, "elevon_ground_effect")),
       ground_k_(param(m, "elevon_ground_effect.k")),
@@ -346,7 +358,6 @@ void WingAero::step(const mjModel* m, mjData* d, const StepContext& ctx) const {
     }
 
     const Surface& surf = surfaces_[static_cast<int>(st.surface)];
-    const double h = 0.5 * rho_ * st.width_m * st.chord_m;
     // Immersed and free parts, each at its own centre of pressure along the chord.
     double f_W[3] = {0, 0, 0}, m_W[3] = {0, 0, 0};
     for (int part = 0; part < 2; ++part) {
@@ -354,11 +365,33 @@ void WingAero::step(const mjModel* m, mjData* d, const StepContext& ctx) const {
       if (share <= 0) continue;
       double u_part[3] = {u_W[0], u_W[1], u_W[2]};
       if (part == 0) mju_addTo3(u_part, dv_W);
+      const double alpha_flow = fast_atan2(-dot3(u_part, n_W), dot3(u_part, c_W));
+      StripLoading load;
+      load.alpha_shift = load.reference_alpha = part == 0 ? shift_in : shift_out;
+      // Jet-boundary relief of the flow angle's lift inside the slipstream (wing and canard;
+      // the elevons' with the section's below).
+      const double jet = part == 0 ? propwash_.jet_lift_factor : 1.0;
+      if (st.elevon < 0) load.flow_factor = jet;
+      double chord = st.chord_m;
+      if (flap_section_load_ && st.elevon >= 0) {
+        // The elevon carries only the flap's share of the section's angle-of-attack load; its
+        // own deflection's load stays whole.
+        const double delta = deflection[st.elevon];
+        load.flow_factor = jet * flap_share_(wrap_angle(alpha_flow - delta));
+        load.reference_alpha = delta;
+      } else if (flap_section_load_ && st.flap_elevon >= 0) {
+        // ... and the wing ahead the rest: its strip spans that part of the flap's chord. The
+        // carry-over shift is rescaled so the flap's lift stays the same.
+        const double k = flap_share_(alpha_flow);
+        chord += st.flap_overlap * (1 - k) * elevons_[st.flap_elevon].chord_m;
+        load.alpha_shift *= st.chord_m / chord;
+        load.reference_alpha = load.alpha_shift;
+      }
       double f[3], x_cp;
-      const double lift_factor = part == 0 && st.elevon < 0 ? propwash_.jet_lift_factor : 1.0;
-      strip_force(surf.polar, surf.cop, h * share, u_part, c_W, n_W, part == 0 ? shift_in : shift_out, lift_factor, f,
-                  &x_cp);
-      const double off = (x_cp - 0.25) * st.chord_m;
+      strip_force(surf.polar, surf.cop, 0.5 * rho_ * st.width_m * chord * share, u_part, c_W, n_W, alpha_flow, load,
+                  f, &x_cp);
+      // Centre of pressure from the leading edge (p_L is the strip's own quarter chord).
+      const double off = x_cp * chord - 0.25 * st.chord_m;
       const double pc[3] = {p_W[0] + off * c_W[0], p_W[1] + off * c_W[1], p_W[2] + off * c_W[2]};
       mju_addTo3(f_W, f);
       m_W[0] += pc[1] * f[2] - pc[2] * f[1];

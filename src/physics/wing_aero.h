@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "physics/airfoil_polar.h"
+#include "physics/flap_load_share.h"
 #include "physics/ground_probe.h"
 #include "physics/propwash.h"
 #include "sim/effect.h"
@@ -115,6 +116,9 @@ class WingAero final : public Effect {
   // 3-D lift slope used for a surface, 1/rad.
   double lift_slope(AeroSurface s) const { return surfaces_[static_cast<int>(s)].lift_slope; }
   double flap_carryover() const { return flap_carryover_; }
+  bool flap_section_load() const { return flap_section_load_; }
+  // The elevon's share of the section's angle-of-attack load (physics/flap_load_share.h).
+  double flap_load_share(double alpha_rad) const { return flap_share_(alpha_rad); }
   int update_interval_steps() const { return interval_; }
 
  private:
@@ -142,6 +146,8 @@ class WingAero final : public Effect {
   int elevon_strip0_ = 0;  // index of the first elevon strip
   double rho_;
   double flap_carryover_;
+  bool flap_section_load_;
+  FlapLoadShareTable flap_share_;
   bool on_, ground_effect_on_;
   double ground_k_, ground_h0_;
   int interval_ = 1;  // physics steps per evaluation

@@ -93,6 +93,8 @@ std::vector<ParamSpec> build_catalog() {
       {"wing_aero.update_hz", 1, 100, 100000, false, "Hz, strip evaluation rate (forces held between)"},
       {"wing_aero.flap_carryover", 1, 0, 1, false,
        "alpha shift per rad of elevon deflection on the wing strips ahead of it"},
+      {"wing_aero.flap_section_load", 1, 0, 1, true,
+       "1: an elevon carries the flap's share of its section's angle-of-attack load, 0: a plate of its own"},
       sw("propwash"),
       {"propwash.contraction_model", 1, 1, 2, true,
        "1 developing slipstream v_i(1+s/sqrt(R^2+s^2)), 2 fully contracted 2 v_i"},

@@ -112,6 +112,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& o) {
   Progress progress("hongsim run " + s.name, 100, o.quiet);
   int shown = 0;
   long saturated_rows = 0, rows = 0;
+  double flown_s = s.duration_s;
   std::string failure;
   try {
     for (long k = 0; k < total_steps; ++k) {
@@ -164,6 +165,10 @@ RunResult run_scenario(const Scenario& s, const RunOptions& o) {
       saturated_rows += saturated;
       const int pct = static_cast<int>(100 * ft / s.duration_s);
       if (pct > shown) { progress.advance(pct - shown); shown = pct; }
+      if (s.stop_at_speed_m_s > 0 && mju_norm3(d->qvel + dof) >= s.stop_at_speed_m_s) {
+        flown_s = ft;
+        break;
+      }
     }
   } catch (const MujocoWarning& e) {
     failure = e.what();
@@ -179,7 +184,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& o) {
   RunResult r;
   r.name = s.name;
   r.log_csv = o.out_dir / "log.csv";
-  r.flight_time_s = s.duration_s;
+  r.flight_time_s = flown_s;
   r.elevon_saturated_fraction = rows ? static_cast<double>(saturated_rows) / rows : 0.0;
   const io::FlightLog flight = io::read_flight_log(r.log_csv);
   r.metrics = compute_metrics(flight, s.metrics);

@@ -228,6 +228,7 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
   s.control = number_map(r, "control");
   s.control_mode = r.text("control_mode", "position", {"position", "attitude"});
   s.duration_s = r.number("duration", 10, 0.01, 3600);
+  s.stop_at_speed_m_s = r.number("stop_at_speed", 0, 0, 100);
   s.log_rate_hz = r.number("log_rate_hz", 200, 1, 1000);
   s.seed = static_cast<std::uint64_t>(r.number("seed", 1, 0, 1e15));
 

@@ -70,6 +70,9 @@ struct Scenario {
   std::array<double, 3> start_position_W{0, 0, 0};  // x, y (z from the start surface or given for air)
   double start_yaw_deg = 0;
   double duration_s = 10;
+  // > 0: the flight ends when the vehicle's speed first reaches this (m/s), before the
+  // duration if so: an experiment the paper ended at a speed (the transition, 9.6 m/s).
+  double stop_at_speed_m_s = 0;
   double log_rate_hz = 200;
   std::uint64_t seed = 1;
   TrajectorySpec trajectory;
