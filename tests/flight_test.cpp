@@ -1,6 +1,7 @@
 // Closed-loop flight: the runner, the flight-software host and both mixers on the full model.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <fstream>
@@ -87,6 +88,22 @@ TEST(FlightRun, LogHasTheDesignColumnsAndASidecar) {
   EXPECT_EQ(log.rows(), 101u);  // 200 Hz over 0.5 s, both ends
   EXPECT_TRUE(std::filesystem::exists(r.log_csv.parent_path() / "log.json"));
   EXPECT_TRUE(std::filesystem::exists(r.log_csv.parent_path() / "metrics.json"));
+}
+
+TEST(FlightRun, StopAtSpeedEndsTheFlightAtTheFirstRowAtThatSpeed) {
+  // The transition ends when the aircraft reaches the paper's 9.6 m/s, long before its
+  // duration; the row before is still slower.
+  const RunResult r = quick_run("transition_sea.yaml", {}, "stop_at_speed");
+  const io::FlightLog log = io::read_flight_log(r.log_csv);
+  const auto& vx = log.column("vel_x");
+  const auto& vy = log.column("vel_y");
+  const auto& vz = log.column("vel_z");
+  auto speed = [&](std::size_t i) { return std::sqrt(vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]); };
+  const std::size_t last = log.rows() - 1;
+  EXPECT_GE(speed(last), 9.6);
+  EXPECT_LT(speed(last - 1), 9.6);
+  EXPECT_NEAR(r.flight_time_s, log.column("t").back(), 1e-9);
+  EXPECT_LT(r.flight_time_s, 16.0);
 }
 
 TEST(Scenario, UnknownKeyNamesFileLineAndKey) {

@@ -3,6 +3,7 @@
 // lab fans (sim/fan_wind) acting per strip.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 #include "physics/blade_element_rotor.h"
 #include "physics/elevon_ground_effect.h"
 #include "physics/fast_atan2.h"
+#include "physics/flap_load_share.h"
 #include "physics/propwash.h"
 #include "physics/wing_aero.h"
 #include "sim/composite_wind.h"
@@ -553,6 +555,74 @@ TEST(PhysicsWingAero, JetLiftFactorKeepsElevonEffectivenessAndRelievesCrossFlowL
   }
   EXPECT_GT(force[1], 0.2 * force[0]);  // broadside drag and the outer wing remain
   EXPECT_LT(force[1], 0.9 * force[0]);
+}
+
+// ------------------------------------------------------------- flap section load share
+
+TEST(PhysicsFlapLoadShare, ThinAirfoilShareMatchesTheIntegratedLoad) {
+  // dp ~ sqrt((1 - x) / x) (flat plate at incidence): the aft 21 % carries 4.5 % of the lift.
+  const double x_h = 0.22 / 0.28;
+  auto integral = [](double a, double b) {  // midpoint rule in theta, x = (1 - cos theta) / 2
+    const int n = 200000;
+    const double ta = std::acos(1 - 2 * a), tb = std::acos(1 - 2 * b), h = (tb - ta) / n;
+    double sum = 0;
+    for (int i = 0; i < n; ++i) {
+      const double t = ta + (i + 0.5) * h, x = 0.5 * (1 - std::cos(t));
+      sum += std::sqrt((1 - x) / x) * 0.5 * std::sin(t) * h;
+    }
+    return sum;
+  };
+  const double share = integral(x_h, 1.0) / integral(0.0, 1.0);
+  EXPECT_NEAR(share, 0.045, 0.001);
+  EXPECT_NEAR(thin_airfoil_flap_load_share(x_h), share / (1 - x_h), 1e-4);
+  // Full circle: thin-airfoil attached, an even plate at 90 deg, the flap leading in reverse.
+  const AirfoilPolarParams pp = AirfoilPolarParams::from_model(hong_he().get(), "wing_aero.wing");
+  const FlapLoadShareTable k(pp, x_h);
+  EXPECT_NEAR(k(0.0), thin_airfoil_flap_load_share(x_h), 0.005);
+  EXPECT_NEAR(k(M_PI / 2), 1.0, 1e-3);
+  EXPECT_NEAR(k(-M_PI / 2), 1.0, 1e-3);
+  EXPECT_GT(k(M_PI - 0.05), 1.5);
+  EXPECT_NEAR(k(0.1), k(-0.1), 1e-9);
+}
+
+// Aircraft held with the body axes along the world's, rotors off, uniform wind at alpha to
+// the wing chord; returns the wing_aero telemetry after the elevons settle at `deflection`.
+std::array<double, 8> uniform_flow(bool section_load, double alpha, double deflection) {
+  ModelPtr m = hong_he();
+  set_param(m.get(), "propwash.enabled", {0});
+  set_param(m.get(), "blade_element.enabled", {0});
+  set_param(m.get(), "wing_aero.flap_section_load", {section_load ? 1.0 : 0.0});
+  Simulation sim(std::move(m));
+  const double p[3] = {0, 0, 3}, q[4] = {1, 0, 0, 0};
+  hold_airframe(sim.mutable_model(), sim.data(), p, q);
+  UniformWind wind({-10 * std::sin(alpha), 0, 10 * std::cos(alpha)});
+  sim.set_wind(&wind);
+  for (int j = 0; j < sim.n_elevons(); ++j) sim.set_servo(j, deflection);
+  for (int k = 0; k < 2000; ++k) sim.step();
+  const double* t = wing_telemetry(sim);
+  return {t[0], t[1], t[2], t[3], t[4], t[5], elevon_value(sim, 0, WingAeroTelemetry::kHingeMoment),
+          elevon_value(sim, 1, WingAeroTelemetry::kHingeMoment)};
+}
+
+TEST(PhysicsWingAero, ElevonCarriesTheFlapShareOfTheSectionLoadAndTheSectionKeepsItsLift) {
+  const double alpha = 4 * kDeg;
+  const auto plate = uniform_flow(false, alpha, 0), section = uniform_flow(true, alpha, 0);
+  // Same total lift (the wing strips ahead take over what the elevon no longer carries) ...
+  EXPECT_NEAR(section[0], plate[0], 0.01 * std::fabs(plate[0]));
+  // ... the elevon only the thin-airfoil share (its hinge moment is its own normal force
+  // times the quarter-chord arm) ...
+  const double k = thin_airfoil_flap_load_share(0.22 / 0.28);
+  EXPECT_NEAR(section[6] / plate[6], k, 0.03);
+  EXPECT_NEAR(section[7] / plate[7], k, 0.03);
+  // ... so the centre of pressure moves forward: less nose-down moment (My = z F_x).
+  const double z_plate = plate[4] / plate[0], z_section = section[4] / section[0];
+  EXPECT_LT(z_section, z_plate - 0.005);
+  // A deflected elevon's own load is unchanged: the section's flap lift stays (K_e).
+  const double delta = 5 * kDeg;
+  const auto plate_d = uniform_flow(false, 0, delta), section_d = uniform_flow(true, 0, delta);
+  EXPECT_NEAR(section_d[0], plate_d[0], 0.01 * std::fabs(plate_d[0]));
+  EXPECT_NEAR(section_d[6], plate_d[6], 0.02 * std::fabs(plate_d[6]));
+  EXPECT_GT(std::fabs(plate_d[0]), 1.0);
 }
 
 TEST(PhysicsWingAero, StepDoesNotAllocate) {
