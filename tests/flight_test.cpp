@@ -186,5 +186,27 @@ TEST(FlightVideo, LogIsIdenticalWithAndWithoutVideo) {
   EXPECT_EQ(read(with_video), read(without));
 }
 
+// A flight its scenario ends early (the transition at 9.6 m/s) still gets its video and
+// strobe still, ending where the flight ends.
+TEST(FlightVideo, EndsWithAFlightItsScenarioStopsEarly) {
+  Scenario s = load_scenario(scenario_file("transition_sea.yaml"));
+  s.metrics.clear();
+  RunOptions o;
+  o.quiet = true;
+  o.plots = false;
+  o.out_dir = temp_dir("video_stop");
+  render::ScenarioVideoOptions v;
+  v.video = o.out_dir / "transition.mp4";
+  v.strobe = o.out_dir / "transition.png";
+  v.width = 160;
+  v.height = 120;
+  render::ScenarioVideo video(s, v);
+  o.observer = video.observer();
+  const RunResult r = run_scenario(s, o);
+  EXPECT_LT(r.flight_time_s, s.duration_s);
+  EXPECT_TRUE(std::filesystem::exists(v.video));
+  EXPECT_TRUE(std::filesystem::exists(v.strobe));
+}
+
 }  // namespace
 }  // namespace hongsim

@@ -27,7 +27,9 @@ TEST(PaperSuiteLong, EveryExperimentFliesAndTheRecordedDirectionsHold) {
     // The required outcomes that the simulation meets (session 3; the transition's
     // pitch overshoot, 2.2 deg against <= 2, does not).
     for (const char* id : {"takeoff_att.pitch_err_max_deg", "takeoff_pos.x_err_max_m", "transition.speed_max_m_s"})
-      if (c["id"] == id) EXPECT_TRUE(c["requirement_met"].get<bool>()) << id;
+      if (c["id"] == id) {
+        EXPECT_TRUE(c["requirement_met"].get<bool>()) << id;
+      }
   }
   EXPECT_EQ(counted, 15);
   EXPECT_GE(matches, 12);  // 12 of 15 (session 3)

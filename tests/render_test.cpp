@@ -388,6 +388,27 @@ TEST(RenderVideo, NoVideoIsLeftWhenTheRecorderIsDestroyedOrTheRunStopsEarly) {
   EXPECT_FALSE(fs::exists(io::temp_path_for(out)));
 }
 
+TEST(RenderVideo, AFlightItsScenarioEndedEarlyKeepsTheFramesItHas) {
+  // stop_at_speed: the flight was meant to end there, the video ends with it.
+  ScratchDir dir("ended_early");
+  KinematicHover s;
+  const fs::path out = dir.path / "early.mp4";
+  long written = 0;
+  {
+    VideoRecorder rec(s.m(), small_video(out, 1.0));
+    for (int i = 0; i < 300; ++i) {
+      s.advance(1e-3);
+      rec.on_step(s.m(), s.d());
+    }
+    written = rec.frames_written();
+    rec.finish(/*flight_ended_early=*/true);
+  }
+  ASSERT_TRUE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(io::temp_path_for(out)));
+  EXPECT_EQ(ffprobe(out).frames, written);
+  EXPECT_GT(written, 5);
+}
+
 // Child side of the kill test below: records until killed. Skipped unless started by it.
 TEST(RenderKillChild, RecordsUntilKilled) {
   const char* out = std::getenv("HONGSIM_RENDER_KILL_CHILD_OUT");

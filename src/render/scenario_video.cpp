@@ -43,10 +43,10 @@ ScenarioVideo::ScenarioVideo(const Scenario& scenario, ScenarioVideoOptions opti
 ScenarioVideo::~ScenarioVideo() = default;
 
 RunObserver ScenarioVideo::observer() {
-  return [this](const Simulation& sim, const FlightSoftware& fsw, double ft) { on_step(sim, fsw, ft); };
+  return [this](const Simulation& sim, const FlightSoftware& fsw, double ft, bool last) { on_step(sim, fsw, ft, last); };
 }
 
-void ScenarioVideo::on_step(const Simulation& sim, const FlightSoftware& fsw, double ft) {
+void ScenarioVideo::on_step(const Simulation& sim, const FlightSoftware& fsw, double ft, bool last_step) {
   if (ft < -1e-12) return;
   const mjModel* m = sim.model();
   const mjData* d = sim.data();
@@ -89,14 +89,14 @@ void ScenarioVideo::on_step(const Simulation& sim, const FlightSoftware& fsw, do
   if (strobe_) strobe_->on_step(m, d);
   // Finish on the last step, while the simulation's mjModel (which the recorders keep a
   // pointer to) is still alive.
-  if (ft >= scenario_.duration_s - 0.5 * m->opt.timestep) finish();
+  if (last_step) finish(ft < scenario_.duration_s - 0.5 * m->opt.timestep);
 }
 
-void ScenarioVideo::finish() {
+void ScenarioVideo::finish(bool flight_ended_early) {
   if (finished_) return;
   finished_ = true;
-  if (video_) video_->finish();
-  if (strobe_) strobe_->finish();
+  if (video_) video_->finish(flight_ended_early);
+  if (strobe_) strobe_->finish(flight_ended_early);
   video_.reset();
   strobe_.reset();
 }

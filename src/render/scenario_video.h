@@ -30,12 +30,13 @@ class ScenarioVideo {
   ScenarioVideo(const Scenario& scenario, ScenarioVideoOptions options);
   ~ScenarioVideo();
   RunObserver observer();  // pass as RunOptions::observer
-  // Renames the finished files into place; called by the observer on the run's last step
-  // (and harmless afterwards). A run that stopped early leaves no video behind.
-  void finish();
+  // Renames the finished files into place; called by the observer on the flight's last step
+  // (and harmless afterwards). A run that stopped before (diverged, killed) leaves no video
+  // behind; a flight that its scenario ended early (stop_at_speed) keeps the frames it has.
+  void finish(bool flight_ended_early = false);
 
  private:
-  void on_step(const Simulation& sim, const FlightSoftware& fsw, double flight_time);
+  void on_step(const Simulation& sim, const FlightSoftware& fsw, double flight_time, bool last_step);
   Scenario scenario_;
   ScenarioVideoOptions options_;
   std::unique_ptr<VideoRecorder> video_;

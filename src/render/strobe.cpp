@@ -177,8 +177,8 @@ RgbImage StrobeRecorder::compose() {
   return shaded;
 }
 
-void StrobeRecorder::finish() {
-  if (captured_ < time_.size()) {
+void StrobeRecorder::finish(bool flight_ended_early) {
+  if (captured_ < time_.size() && !(flight_ended_early && captured_ > 0)) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "the simulation stopped before instant %zu of %zu (t = %.4f s); no still written",
                   captured_ + 1, time_.size(), instant_time(static_cast<int>(captured_)));

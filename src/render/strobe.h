@@ -53,7 +53,7 @@ class StrobeRecorder {
 
   // Renders the composite and writes the PNG atomically. Throws if the simulation stopped
   // before the last instant.
-  void finish();
+  void finish(bool flight_ended_early = false);  // early: compose the instants captured so far
 
   // The composite of the instants captured so far (needs at least one).
   RgbImage compose();

@@ -63,8 +63,8 @@ void VideoRecorder::on_step(const mjModel* m, const mjData* d) {
   schedule_.take(n);
 }
 
-void VideoRecorder::finish() {
-  if (!schedule_.done()) {
+void VideoRecorder::finish(bool flight_ended_early) {
+  if (!schedule_.done() && !flight_ended_early) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "the simulation stopped before frame %ld of %ld (t = %.4f s); no video written",
                   schedule_.next_frame() + 1, schedule_.total_frames(), schedule_.frame_time(schedule_.next_frame()));

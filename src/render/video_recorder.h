@@ -49,8 +49,9 @@ class VideoRecorder {
   void on_step(const mjModel* m, const mjData* d);
 
   // Finalises the MP4. Throws if the simulation stopped before the last scheduled frame
-  // (the file is then not written) or if encoding failed.
-  void finish();
+  // (the file is then not written) or if encoding failed; `flight_ended_early`: the flight
+  // was meant to end there, the frames so far make the video.
+  void finish(bool flight_ended_early = false);
 
   const FrameScheduler& schedule() const { return schedule_; }
   long frames_written() const { return writer_ ? writer_->frames_written() : 0; }

@@ -118,9 +118,12 @@ RunResult run_scenario(const Scenario& s, const RunOptions& o) {
     for (long k = 0; k < total_steps; ++k) {
       rig.step();
       const double ft = rig.flight_time();
-      if (o.observer) o.observer(sim, fsw, ft);
       const long flight_step = k + 1 - std::lround(t0 / dt);  // 0 at t0
-      if (flight_step < 0 || flight_step % log_every != 0) continue;
+      const bool log_row = flight_step >= 0 && flight_step % log_every == 0;
+      // The scenario's speed stop, checked on log rows so the log ends on the row that reached it.
+      const bool stop = log_row && s.stop_at_speed_m_s > 0 && mju_norm3(d->qvel + dof) >= s.stop_at_speed_m_s;
+      if (o.observer) o.observer(sim, fsw, ft, stop || k + 1 == total_steps);
+      if (!log_row) continue;
       // One log row (DESIGN §7): truth for pose, sensors for rates and accelerations.
       const FswTelemetry& tm = fsw.telemetry();
       const Eigen::Quaterniond q_NB = frames::q_NB_from_world(d->xquat + 4 * airframe);
@@ -165,7 +168,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& o) {
       saturated_rows += saturated;
       const int pct = static_cast<int>(100 * ft / s.duration_s);
       if (pct > shown) { progress.advance(pct - shown); shown = pct; }
-      if (s.stop_at_speed_m_s > 0 && mju_norm3(d->qvel + dof) >= s.stop_at_speed_m_s) {
+      if (stop) {
         flown_s = ft;
         break;
       }

@@ -17,7 +17,9 @@ namespace hongsim {
 
 class Simulation;
 class FlightSoftware;
-using RunObserver = std::function<void(const Simulation&, const FlightSoftware&, double flight_time)>;
+// last_step: the flight ends with this step (its duration, or the scenario's stop_at_speed).
+using RunObserver =
+    std::function<void(const Simulation&, const FlightSoftware&, double flight_time, bool last_step)>;
 
 struct RunOptions {
   std::filesystem::path out_dir = "out/run";
