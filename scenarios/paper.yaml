@@ -40,11 +40,13 @@ comparisons:
        (SEA 1.3, CEA 1.1 deg) has no counterpart here."}
   - {id: wind_hover.pitch_err_max_deg, metric: pitch_err_max_deg, sea: wind_hover_sea.yaml, cea: wind_hover_cea.yaml,
      paper_sea: 4.08, paper_cea: 5.78, better: sea_lower,
-     why: "Not explained yet. Measured: neither saturates an elevon; CEA's maximum (2.6 deg) falls at t = 6.0 s
-       as the fans come up to speed (elevons at 15 deg), SEA's (2.9 deg) at t = 11.6 s in the steady jet, with
-       the cyclic amplitude passing through zero (the phase flipping between 0 and pi): the SEA pitch loop near
-       zero demand, where the amplitude dead zone (mixer.A_deadzone 0.002) and the phase switch act, is the
-       first suspect."}
+     why: "Neither saturates an elevon (0.0 % of the time). The maxima are the attitude loop trailing a setpoint
+       that the position loop moves with the estimator's velocity noise (2 cm/s white at 100 Hz): the pitch
+       setpoint jumps by 0.68 deg rms from one 5 ms log row to the next for SEA, 0.46 for CEA, the ratio of their
+       velocity gains MPC_XY_VEL_P_ACC 6.0 / 4.0 (tuned on the still-air step, docs/tuning.md), while the
+       pitch itself moves 0.02 deg per row. The paper's CEA maximum came from elevon saturation, which the fans
+       here do not cause. With the velocity error coloured as EKF2's output (estimator.velocity_noise_tau_s
+       0.25 s, same 2 cm/s) both grow (SEA 3.4, CEA 2.9 deg): docs/flight.md."}
   - {id: wind_step_x.yaw_err_max_deg, metric: yaw_err_max_deg, sea: wind_step_x_sea.yaml, cea: wind_step_x_cea.yaml,
      paper_sea: null, paper_cea: 31.2, better: sea_lower}
   - {id: wind_step_x.roll_err_max_deg, metric: roll_err_max_deg, sea: wind_step_x_sea.yaml, cea: wind_step_x_cea.yaml,

@@ -126,6 +126,16 @@ TEST(Scenario, OutOfRangeAndWrongTypeAreErrors) {
   EXPECT_THROW(load_scenario(scenario_file("hover_sea.yaml"), {"start.on=roof"}), std::runtime_error);
 }
 
+TEST(Scenario, EstimatorNoiseIsAScenarioChoiceWithCheckedKeys) {
+  const Scenario s = load_scenario(scenario_file("hover_sea.yaml"),
+                                   {"estimator.velocity_noise_tau_s=0.25", "estimator.attitude_noise_deg=0.2"});
+  EXPECT_DOUBLE_EQ(s.estimator.velocity_noise_tau_s, 0.25);
+  EXPECT_NEAR(s.estimator.attitude_noise_rad, 0.2 * M_PI / 180, 1e-15);
+  EXPECT_DOUBLE_EQ(s.estimator.velocity_noise_m_s, EstimatorParams{}.velocity_noise_m_s);
+  EXPECT_THROW(load_scenario(scenario_file("hover_sea.yaml"), {"estimator.velocity_noise=1"}), std::runtime_error);
+  EXPECT_THROW(load_scenario(scenario_file("hover_sea.yaml"), {"estimator.mocap_latency_s=0.2"}), std::runtime_error);
+}
+
 TEST(Scenario, UnknownControllerParameterIsAnError) {
   try {
     quick_run("hover_sea.yaml", {"control.MC_ROLRATE_P=1", "duration=0.1"}, "bad_param");

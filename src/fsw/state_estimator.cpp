@@ -1,5 +1,7 @@
 #include "fsw/state_estimator.h"
 
+#include <cmath>
+
 namespace hongsim {
 
 StateEstimator::StateEstimator(const EstimatorParams& p, std::uint64_t seed) : params_(p), rng_(seed) {}
@@ -11,6 +13,9 @@ void StateEstimator::reset(std::uint64_t seed) {
   count_ = 0;
   mocap_ticks_ = attitude_ticks_ = 0;
   state_ = VehicleState{};
+  velocity_error_N_.setZero();
+  if (params_.velocity_noise_tau_s > 0)  // coloured: start in the stationary distribution
+    for (int i = 0; i < 3; ++i) velocity_error_N_[i] = noise(params_.velocity_noise_m_s);
 }
 
 double StateEstimator::noise(double sigma) { return sigma * normal_(rng_); }
@@ -40,12 +45,17 @@ const StateEstimator::Sample& StateEstimator::delayed(double t) const {
 
 void StateEstimator::update(double t) {
   if (count_ == 0) return;
+  // Velocity error: exact discretisation of the Gauss-Markov process at the mocap rate,
+  // stationary standard deviation velocity_noise_m_s.
+  const double a = params_.velocity_noise_tau_s > 0 ? std::exp(-1.0 / (params_.mocap_rate_hz * params_.velocity_noise_tau_s)) : 0.0;
+  const double drive = params_.velocity_noise_m_s * std::sqrt(1 - a * a);
   while (t + 1e-12 >= mocap_ticks_ / params_.mocap_rate_hz) {
     ++mocap_ticks_;
     const Sample& s = delayed(t - params_.mocap_latency_s);
     for (int i = 0; i < 3; ++i) {
       state_.p_N[i] = s.p[i] + noise(params_.mocap_noise_m);
-      state_.v_N[i] = s.v[i] + noise(params_.velocity_noise_m_s);
+      velocity_error_N_[i] = a * velocity_error_N_[i] + noise(drive);
+      state_.v_N[i] = s.v[i] + velocity_error_N_[i];
     }
   }
   while (t + 1e-12 >= attitude_ticks_ / params_.attitude_rate_hz) {

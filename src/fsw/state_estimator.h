@@ -3,7 +3,12 @@
 // and PX4's EKF2; we stand in for both with the truth seen through realistic imperfections
 // (documented choice, allowed by the issue):
 //   position  : motion capture at 100 Hz, 5 ms latency, 0.5 mm white noise (Vicon class)
-//   velocity  : EKF-grade, truth delayed 5 ms + 2 cm/s noise, updated with the mocap
+//   velocity  : EKF-grade, truth delayed 5 ms + 2 cm/s white noise, updated with the mocap.
+//               Optionally coloured (first-order Gauss-Markov, velocity_noise_tau_s; scenario
+//               key estimator.velocity_noise_tau_s): EKF2's output velocity is the IMU
+//               integrated forward and pulled to the filter's states by a complementary filter
+//               of time constant EKF2_TAU_VEL (0.25 s), so its error is slow rather than white;
+//               how large that slow error is with Vicon is not known here (docs/flight.md).
 //   attitude  : EKF-grade, truth + 0.1 deg noise per axis, updated at 250 Hz
 //   body rates: the IMU gyro at 1 kHz minus the bias estimate at reset (the EKF has converged
 //               on the turn-on bias; the bias random walk since then remains)
@@ -24,7 +29,8 @@ struct VehicleState {
 
 struct EstimatorParams {
   double mocap_rate_hz = 100, mocap_latency_s = 0.005, mocap_noise_m = 0.0005;
-  double velocity_noise_m_s = 0.02;
+  // velocity_noise_tau_s: 0 = white (default); > 0 = Gauss-Markov of that time constant.
+  double velocity_noise_m_s = 0.02, velocity_noise_tau_s = 0;
   double attitude_rate_hz = 250, attitude_noise_rad = 0.1 * M_PI / 180;
 };
 
@@ -53,6 +59,7 @@ class StateEstimator {
   std::array<Sample, kHistory> history_{};
   int head_ = -1, count_ = 0;
   long mocap_ticks_ = 0, attitude_ticks_ = 0;
+  Eigen::Vector3d velocity_error_N_{0, 0, 0};
   VehicleState state_;
 };
 

@@ -132,6 +132,7 @@ FlightRig::FlightRig(const Scenario& s, std::uint64_t seed) : sim_(scenario_mode
   mixer_config_ = scenario_mixer_config(m, s);
   cfg.mixer_config = mixer_config_;
   cfg.seed = seed;
+  cfg.estimator = s.estimator;
   airframe_ = require_id(m, mjOBJ_BODY, "airframe");
   const Eigen::Vector3d start_W(d->xpos + 3 * airframe_);
   const double start_yaw = frames::euler_rpy(frames::q_NB_from_world(d->xquat + 4 * airframe_)).z();

@@ -226,6 +226,17 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
       r.fail(r.get("mixer_from_stand"), "stand result not found: " + s.mixer_from_stand.string());
   }
   s.control = number_map(r, "control");
+  if (r.has("estimator")) {
+    MapReader e(r.get("estimator"), f, "estimator");
+    EstimatorParams& p = s.estimator;
+    p.mocap_rate_hz = e.number("mocap_rate_hz", p.mocap_rate_hz, 1, 1000);
+    p.mocap_latency_s = e.number("mocap_latency_s", p.mocap_latency_s, 0, 0.05);  // history 64 ms
+    p.mocap_noise_m = e.number("mocap_noise_m", p.mocap_noise_m, 0, 0.1);
+    p.velocity_noise_m_s = e.number("velocity_noise_m_s", p.velocity_noise_m_s, 0, 1);
+    p.velocity_noise_tau_s = e.number("velocity_noise_tau_s", p.velocity_noise_tau_s, 0, 10);
+    p.attitude_noise_rad = e.number("attitude_noise_deg", p.attitude_noise_rad * 180 / M_PI, 0, 10) * M_PI / 180;
+    e.finish();
+  }
   s.control_mode = r.text("control_mode", "position", {"position", "attitude"});
   s.duration_s = r.number("duration", 10, 0.01, 3600);
   s.stop_at_speed_m_s = r.number("stop_at_speed", 0, 0, 100);

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "fsw/state_estimator.h"
+
 namespace hongsim {
 
 struct FanSpec {
@@ -65,6 +67,7 @@ struct Scenario {
   // replace the MJCF's mixer.K_a / mixer.gamma0_deg (the scenario's `mixer:` still wins).
   std::filesystem::path mixer_from_stand;
   std::map<std::string, double> control;       // PX4 parameter overrides
+  EstimatorParams estimator;                   // `estimator:` (mocap/EKF stand-in noise)
   std::string control_mode = "position";       // position | attitude
   std::string start = "ground";                // ground | pedestal | air
   std::array<double, 3> start_position_W{0, 0, 0};  // x, y (z from the start surface or given for air)
