@@ -55,11 +55,14 @@ comparisons:
      paper_sea: 8.4, paper_cea: 22.1, better: sea_lower}
   - {id: transition.pitch_min_deg, metric: pitch_min_deg, sea: transition_sea.yaml, paper_sea: -65.0,
      sea_min: -67.0, sea_max: -63.0,
-     why: "Pitch reaches -65 deg at 9.0 m/s, then the cyclic saturates (A = A_max from 9.2 m/s) and pitch runs
-       2.2 deg past the target by the paper's final 9.6 m/s, where the flight ends (stop_at_speed). The
-       airframe's nose-down moment at -65 deg grows with the dynamic pressure: 0.83 N m at 9.6 m/s against
-       the cyclic's 2 K_a A_max = 1.0 N m, the rest decelerating the 30 deg/s pitch rotation (held aircraft,
-       docs/flight.md). Until session 3 it was 1.44 N m and the transition failed at 7 m/s: the elevon strips
+     why: "Pitch reaches -65 deg at 9.0 m/s and runs on at the ramp's 30 deg/s, 2.2 deg past the target by the
+       paper's final 9.6 m/s, where the flight ends (stop_at_speed). The airframe's nose-down moment at -65 deg
+       grows with the dynamic pressure (0.63 N m at 7 m/s, 0.83 N m at 9.6 m/s, held aircraft, docs/flight.md)
+       as fast as the pitch loop raises the cyclic. The amplitude cap is not the limit: A reaches A_max (0.1)
+       at 9.2 m/s, but with A_max 0.15 (the stand's linear range at C = 0.71) the overshoot is the same
+       2.1 deg. What the cyclic delivers under the 4 m/s in-plane flow of 25 deg incidence is not measured (the
+       stand has axial inflow only). Until session 3 the moment was 1.44 N m and the transition failed at
+       7 m/s: the elevon strips
        carried their full local angle of attack, now the flap's thin-airfoil share. The model's pitch
        authority ends right at the paper's final speed; the wing's size and centre of pressure relative to
        the centre of mass are estimates from photos (docs/airframe.md), and the model's wing could not carry
