@@ -35,14 +35,20 @@ std::string read(const std::filesystem::path& p) {
 
 // A bundled scenario run into a fresh temp dir, quietly, without plots (and, by default,
 // without its metrics, whose windows may lie beyond a shortened duration).
-RunResult quick_run(const std::string& file, const std::vector<std::string>& overrides, const std::string& tag,
-                    std::optional<std::uint64_t> seed = std::nullopt, bool metrics = false) {
-  Scenario s = load_scenario(scenario_file(file), overrides);
-  if (!metrics) s.metrics.clear();
+// Run options for a test: a fresh temp dir, quiet, no plots.
+RunOptions test_options(const std::string& tag) {
   RunOptions o;
   o.out_dir = temp_dir(tag);
   o.quiet = true;
   o.plots = false;
+  return o;
+}
+
+RunResult quick_run(const std::string& file, const std::vector<std::string>& overrides, const std::string& tag,
+                    std::optional<std::uint64_t> seed = std::nullopt, bool metrics = false) {
+  Scenario s = load_scenario(scenario_file(file), overrides);
+  if (!metrics) s.metrics.clear();
+  RunOptions o = test_options(tag);
   o.seed = seed;
   return run_scenario(s, o);
 }
@@ -179,10 +185,7 @@ namespace {
 TEST(FlightVideo, LogIsIdenticalWithAndWithoutVideo) {
   Scenario s = load_scenario(scenario_file("hover_sea.yaml"), {"duration=0.5"});
   s.metrics.clear();
-  RunOptions o;
-  o.quiet = true;
-  o.plots = false;
-  o.out_dir = temp_dir("video_on");
+  RunOptions o = test_options("video_on");
   render::ScenarioVideoOptions v;
   v.video = o.out_dir / "hover.mp4";
   v.width = 320;
@@ -201,10 +204,7 @@ TEST(FlightVideo, LogIsIdenticalWithAndWithoutVideo) {
 TEST(FlightVideo, EndsWithAFlightItsScenarioStopsEarly) {
   Scenario s = load_scenario(scenario_file("transition_sea.yaml"));
   s.metrics.clear();
-  RunOptions o;
-  o.quiet = true;
-  o.plots = false;
-  o.out_dir = temp_dir("video_stop");
+  RunOptions o = test_options("video_stop");
   render::ScenarioVideoOptions v;
   v.video = o.out_dir / "transition.mp4";
   v.strobe = o.out_dir / "transition.png";

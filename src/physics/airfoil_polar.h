@@ -27,9 +27,30 @@ double stall_weight(const AirfoilPolarParams& p, double alpha_rad);
 // reversed flow (|alpha| > 90 deg) measured from the trailing edge.
 double flat_plate_centre_of_pressure(double alpha_rad);
 
+// A function of the angle of attack over the full circle, tabulated at load (0.125 deg
+// spacing over [-pi, pi]) and interpolated linearly: one lookup in the step loop.
+class AngleTable {
+ public:
+  static constexpr int kSize = 2881;
+  template <class F>
+  explicit AngleTable(F f) : inv_step_((kSize - 1) / (2 * M_PI)) {
+    for (int i = 0; i < kSize; ++i) v_[i] = f(-M_PI + i / inv_step_);
+  }
+  double operator()(double alpha_rad) const {  // alpha in [-pi, pi]
+    const double x = (alpha_rad + M_PI) * inv_step_;
+    int i = static_cast<int>(x);
+    i = i < 0 ? 0 : (i > kSize - 2 ? kSize - 2 : i);
+    return v_[i] + (x - i) * (v_[i + 1] - v_[i]);
+  }
+
+ private:
+  double inv_step_;
+  std::array<double, kSize> v_;
+};
+
 class AirfoilPolarTable {
  public:
-  static constexpr int kSize = 2881;  // 0.125 deg spacing over [-pi, pi]
+  static constexpr int kSize = AngleTable::kSize;
   explicit AirfoilPolarTable(const AirfoilPolarParams& p);
   // alpha in [-pi, pi]; linear interpolation.
   LiftDrag operator()(double alpha_rad) const {

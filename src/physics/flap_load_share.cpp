@@ -12,14 +12,10 @@ double thin_airfoil_flap_load_share(double x_h) {
 }
 
 FlapLoadShareTable::FlapLoadShareTable(const AirfoilPolarParams& section, double x_h)
-    : inv_step_((AirfoilPolarTable::kSize - 1) / (2 * M_PI)) {
-  const double attached = thin_airfoil_flap_load_share(x_h);
-  for (int i = 0; i < AirfoilPolarTable::kSize; ++i) {
-    const double a = -M_PI + i / inv_step_;
-    const double sigma = stall_weight(section, a);
-    const double separated = std::max(0.0, 1 + 6 * x_h * (flat_plate_centre_of_pressure(a) - 0.5));
-    k_[i] = (1 - sigma) * attached + sigma * separated;
-  }
-}
+    : AngleTable([&section, x_h, attached = thin_airfoil_flap_load_share(x_h)](double a) {
+        const double sigma = stall_weight(section, a);
+        const double separated = std::max(0.0, 1 + 6 * x_h * (flat_plate_centre_of_pressure(a) - 0.5));
+        return (1 - sigma) * attached + sigma * separated;
+      }) {}
 
 }  // namespace hongsim

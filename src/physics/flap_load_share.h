@@ -15,8 +15,6 @@
 // blended with the section polar's stall weight; x_h = hinge position / section chord.
 // The flap's own deflection is not part of this: its load is the flap carry-over's
 // (physics/wing_aero.h).
-#include <array>
-
 #include "physics/airfoil_polar.h"
 
 namespace hongsim {
@@ -25,20 +23,10 @@ namespace hongsim {
 // relative to the section mean (0.21 for x_h = 0.786).
 double thin_airfoil_flap_load_share(double hinge_fraction);
 
-class FlapLoadShareTable {
+class FlapLoadShareTable : public AngleTable {
  public:
   // `section` is the wing's polar (its stall weight), hinge_fraction = wing chord / section chord.
   FlapLoadShareTable(const AirfoilPolarParams& section, double hinge_fraction);
-  double operator()(double alpha_rad) const {  // alpha in [-pi, pi]
-    const double x = (alpha_rad + M_PI) * inv_step_;
-    int i = static_cast<int>(x);
-    i = i < 0 ? 0 : (i > AirfoilPolarTable::kSize - 2 ? AirfoilPolarTable::kSize - 2 : i);
-    return k_[i] + (x - i) * (k_[i + 1] - k_[i]);
-  }
-
- private:
-  double inv_step_;
-  std::array<double, AirfoilPolarTable::kSize> k_;
 };
 
 }  // namespace hongsim

@@ -97,13 +97,10 @@ inline void strip_force(const AirfoilPolarTable& polar, const CentreOfPressureTa
 }  // namespace
 
 CentreOfPressureTable::CentreOfPressureTable(const AirfoilPolarParams& p)
-    : inv_step_((AirfoilPolarTable::kSize - 1) / (2 * M_PI)) {
-  for (int i = 0; i < AirfoilPolarTable::kSize; ++i) {
-    const double a = -M_PI + i / inv_step_;
-    const double sigma = stall_weight(p, a);
-    x_[i] = (1 - sigma) * 0.25 + sigma * flat_plate_centre_of_pressure(a);
-  }
-}
+    : AngleTable([&p](double a) {
+        const double sigma = stall_weight(p, a);
+        return (1 - sigma) * 0.25 + sigma * flat_plate_centre_of_pressure(a);
+      }) {}
 
 WingAero::WingAero(const mjModel* m, StateLayout& layout, const BladeElementRotor* rotors)
     : ground_(m),

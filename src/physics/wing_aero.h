@@ -73,19 +73,9 @@ enum class AeroSurface { kWing = 0, kCanard = 1, kElevon = 2 };
 // Centre of pressure over the full angle-of-attack circle, fraction of the chord from the
 // leading edge: the quarter chord in attached flow, moving aft to mid-chord at 90 deg as the
 // section becomes a flat plate (blended with the polar's stall weight).
-class CentreOfPressureTable {
+class CentreOfPressureTable : public AngleTable {
  public:
   explicit CentreOfPressureTable(const AirfoilPolarParams& p);
-  double operator()(double alpha_rad) const {  // alpha in [-pi, pi]
-    const double x = (alpha_rad + M_PI) * inv_step_;
-    int i = static_cast<int>(x);
-    i = i < 0 ? 0 : (i > AirfoilPolarTable::kSize - 2 ? AirfoilPolarTable::kSize - 2 : i);
-    return x_[i] + (x - i) * (x_[i + 1] - x_[i]);
-  }
-
- private:
-  double inv_step_;
-  std::array<double, AirfoilPolarTable::kSize> x_;
 };
 
 struct AeroStrip {
