@@ -60,9 +60,8 @@ comparisons:
        grows with the dynamic pressure (0.63 N m at 7 m/s, 0.83 N m at 9.6 m/s, held aircraft, docs/flight.md)
        as fast as the pitch loop raises the cyclic. The amplitude cap is not the limit: A reaches A_max (0.1)
        at 9.2 m/s, but with A_max 0.15 (the stand's linear range at C = 0.71) the overshoot is the same
-       2.1 deg. Nor is the in-plane flow: on the stand (probe, C = 0.71, 8.7 m/s axial + 4.1 m/s in-plane, the
-       -65 deg / 9.6 m/s inflow) A = 0.1 gives 0.55-0.57 N m per rotor in every direction, 0.56 without the
-       in-plane part. So at 9.6 m/s the cyclic has ~0.3 N m to spare over the airframe's moment, and stopping
+       2.1 deg. Nor is the in-plane flow: on the stand (hongsim stand's incidence study, C = 0.71, 9.6 m/s at
+       25 deg to the shaft) K_a is 5.52 N m against 5.59 with the axial part alone, gamma0 the same. So at 9.6 m/s the cyclic has ~0.3 N m to spare over the airframe's moment, and stopping
        the 30 deg/s ramp with it takes ~0.1 s: the 2 deg. Until session 3 the moment was 1.44 N m and the transition failed at
        7 m/s: the elevon strips
        carried their full local angle of attack, now the flap's thin-airfoil share. The model's pitch

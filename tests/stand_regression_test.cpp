@@ -123,6 +123,19 @@ TEST(StandRegression, MatchesTheRecordedValues) {
   EXPECT_REL(r.lag.isolated_per_rev, 0.4314, 0.01);
 }
 
+TEST(StandRegression, InPlaneFlowAtTheTransitionsIncidenceLeavesTheCyclicAlone) {
+  // 9.6 m/s at 25 deg to the shaft (the transition's -65 deg), at the highest thrust swept:
+  // against the axial component alone, and the hub's uncommanded moment (counter-rotating
+  // rotors cancel it on the aircraft).
+  const IncidenceResult& inc = reduced_sweep().incidence;
+  EXPECT_NEAR(inc.throttle, at_fraction(reduced_sweep(), 1.25).throttle, 1e-12);
+  EXPECT_NEAR(inc.k_a / inc.k_a_axial, 1.0, 0.05);
+  EXPECT_NEAR(std::remainder(inc.gamma0_deg - inc.gamma0_axial_deg, 360.0), 0.0, 3.0);
+  const double hub = std::hypot(inc.hub_moment_R_n_m[0], inc.hub_moment_R_n_m[1]);
+  EXPECT_GT(hub, 0.02);  // edgewise flow loads the advancing blade: not zero
+  EXPECT_LT(hub, 0.2 * inc.k_a * 0.1);
+}
+
 TEST(StandRegression, LagModeConvergesWithDt) {
   // The lead-lag frequencies the stand reports must not depend on the physics dt (this
   // caught a ring-down excitation defined as 5 steps instead of 0.5 ms: at dt 5e-5 and

@@ -27,6 +27,15 @@ nlohmann::json stand_json(const StandSweepResult& r) {
                   {"lag_frequency_per_rev_hub_held", r.lag.isolated_per_rev},
                   {"lag_damping_ratio", r.lag.coupled_damping_ratio}};
   doc["max_thrust_N"] = r.full_throttle.thrust_n;
+  const IncidenceResult& inc = r.incidence;
+  doc["incidence"] = {{"throttle", inc.throttle},
+                      {"speed_m_s", inc.speed_m_s},
+                      {"incidence_deg", inc.incidence_deg},
+                      {"K_a_Nm", inc.k_a},
+                      {"gamma0_deg", inc.gamma0_deg},
+                      {"K_a_axial_only_Nm", inc.k_a_axial},
+                      {"gamma0_axial_only_deg", inc.gamma0_axial_deg},
+                      {"hub_moment_at_A0_Nm", {inc.hub_moment_R_n_m[0], inc.hub_moment_R_n_m[1]}}};
   doc["max_thrust_current_A_per_rotor"] = r.full_throttle.battery_current_a;
   json throttles = json::array();
   for (const ThrottleResult& t : r.throttles) {

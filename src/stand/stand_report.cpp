@@ -207,7 +207,16 @@ void write_stand_outputs(const StandSweepResult& r, const StandSweepOptions& o,
     }
   md << "| independent of the airflow (axial 0-9 m/s) | " << verdict(worst_ka < 0.1 && worst_g < 10)
      << " | K_a changes by up to " << fmt(100 * worst_ka, 0) << " %, gamma0 by up to " << fmt(worst_g, 1)
-     << " deg |\n\n";
+     << " deg |\n";
+  const IncidenceResult& inc = r.incidence;
+  const double inc_ka = inc.k_a / inc.k_a_axial - 1;
+  const double inc_g = std::remainder(inc.gamma0_deg - inc.gamma0_axial_deg, 360.0);
+  md << "| independent of in-plane flow (" << fmt(inc.speed_m_s, 1) << " m/s at " << fmt(inc.incidence_deg, 0)
+     << " deg incidence, the transition's, C = " << fmt(inc.throttle) << ") | "
+     << verdict(std::fabs(inc_ka) < 0.1 && std::fabs(inc_g) < 10) << " | against the axial part alone: K_a "
+     << fmt(inc.k_a, 2) << " vs " << fmt(inc.k_a_axial, 2) << " N m (" << fmt(100 * inc_ka, 1) << " %), gamma0 "
+     << fmt(inc_g, 1) << " deg; uncommanded hub moment at A = 0: "
+     << fmt(std::hypot(inc.hub_moment_R_n_m[0], inc.hub_moment_R_n_m[1]), 3) << " N m |\n\n";
 
   md << "## Per throttle\n\n| C | thrust (N) | speed (rad/s) | K_a (N m) | R^2 | gamma0 (deg) | dir. RMS (deg) | "
         "T change A=0.2 | droop A=0.2 | roll+yaw coupling | A at -10 % from linear |\n|---|---|---|---|---|---|---|---|---|---|---|\n";

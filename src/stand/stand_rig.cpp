@@ -49,7 +49,7 @@ void StandRig::step(const StandPoint& p) {
   sim_.step2();
 }
 
-void StandRig::warm_up(double throttle, double v_axial) {
+void StandRig::warm_up(double throttle, double v_axial, double v_inplane) {
   const mjModel* m = sim_.model();
   sim_.reset();
   encoder_.reset();
@@ -58,21 +58,23 @@ void StandRig::warm_up(double throttle, double v_axial) {
   mj_kinematics(m, sim_.data());  // frames of the reset state
   double R_WR[9], p_WR[3];
   rotor_frame_W(sim_.data(), rotor_, R_WR, p_WR);
-  // Axial inflow comes from the thrust side: air moving along -n.
-  wind_.set({-v_axial * R_WR[2], -v_axial * R_WR[5], -v_axial * R_WR[8]});
-  const StandPoint steady{throttle, 0, 0, 0, v_axial};
+  // Axial inflow comes from the thrust side: air moving along -n; in-plane along the hub's x.
+  wind_.set({-v_axial * R_WR[2] + v_inplane * R_WR[0], -v_axial * R_WR[5] + v_inplane * R_WR[3],
+             -v_axial * R_WR[8] + v_inplane * R_WR[6]});
+  const StandPoint steady{throttle, 0, 0, 0, v_axial, v_inplane};
   const int steps = static_cast<int>(std::lround(options_.spin_up_s / m->opt.timestep));
   for (int k = 0; k < steps; ++k) step(steady);
   DataPtr snapshot(mj_makeData(m));
   mj_copyData(snapshot.get(), m, sim_.data());
-  warm_.emplace(WarmState{throttle, v_axial, std::move(snapshot), encoder_, estimator_, mixer_timer_});
+  warm_.emplace(WarmState{throttle, v_axial, v_inplane, std::move(snapshot), encoder_, estimator_, mixer_timer_});
 }
 
 StandMeasurement StandRig::measure(const StandPoint& p) {
   const mjModel* m = sim_.model();
   mjData* d = sim_.data();
-  if (!warm_ || warm_->throttle != p.throttle || warm_->v_axial != p.v_axial_m_s)
-    warm_up(p.throttle, p.v_axial_m_s);
+  if (!warm_ || warm_->throttle != p.throttle || warm_->v_axial != p.v_axial_m_s ||
+      warm_->v_inplane != p.v_inplane_m_s)
+    warm_up(p.throttle, p.v_axial_m_s, p.v_inplane_m_s);
   mj_copyData(d, m, warm_->data.get());
   encoder_ = warm_->encoder;
   estimator_ = warm_->estimator;

@@ -20,6 +20,8 @@ struct StandPoint {
   double phase_deg = 0.0;    // phi, commanded moment direction
   double gamma0_deg = 0.0;   // lag compensation applied by the law
   double v_axial_m_s = 0.0;  // axial inflow from the thrust side (wind tunnel / climb)
+  double v_inplane_m_s = 0.0;  // in-plane inflow along the hub's x axis: the cross flow of a
+                               // tail-sitter whose rotor meets the air at incidence
 };
 
 struct StandOptions {
@@ -54,13 +56,13 @@ class StandRig {
 
  private:
   struct WarmState {
-    double throttle, v_axial;
+    double throttle, v_axial, v_inplane;
     DataPtr data;
     Encoder encoder;
     RotorAngleEstimator estimator;
     RateTimer mixer_timer;
   };
-  void warm_up(double throttle, double v_axial);
+  void warm_up(double throttle, double v_axial, double v_inplane);
   void step(const StandPoint& p);
   double rotor_angle() const;  // true angle of blade 1 about the thrust axis
 

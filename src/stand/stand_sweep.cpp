@@ -40,6 +40,30 @@ LinearFit fit_amplitudes(const std::vector<AmplitudePoint>& pts, double max_a) {
   return fit_through_origin(x, y);
 }
 
+// K_a and gamma0 from amplitudes at phi = 0 and a phase sweep, each moment taken relative to
+// the A = 0 one (at incidence the hub carries an uncommanded moment).
+struct CyclicFit { double k_a, gamma0_deg; StandMeasurement still; };
+CyclicFit fit_cyclic_relative(StandRig& rig, const StandSweepOptions& o, double throttle, double v_axial,
+                              double v_inplane, double spin_sign, Progress& progress) {
+  const StandMeasurement still = rig.measure({throttle, 0, 0, 0, v_axial, v_inplane});
+  auto relative = [&](StandMeasurement m) {
+    m.moment_R_n_m[0] -= still.moment_R_n_m[0];
+    m.moment_R_n_m[1] -= still.moment_R_n_m[1];
+    m.moment_n_m = std::hypot(m.moment_R_n_m[0], m.moment_R_n_m[1]);
+    m.thrust_azimuth_deg = std::atan2(m.moment_R_n_m[0], -m.moment_R_n_m[1]) / kDeg;
+    return m;
+  };
+  std::vector<AmplitudePoint> amps;
+  for (double a : o.inflow_amplitudes) amps.push_back({a, relative(rig.measure({throttle, a, 0, 0, v_axial, v_inplane}))});
+  std::vector<PhasePoint> phases;
+  for (int i = 0; i < o.inflow_phases; ++i) {
+    const double phi = 360.0 * i / o.inflow_phases;
+    phases.push_back({phi, relative(rig.measure({throttle, o.phase_amplitude, phi, 0, v_axial, v_inplane}))});
+  }
+  progress.advance(1 + static_cast<int>(o.inflow_amplitudes.size()) + o.inflow_phases);
+  return {fit_amplitudes(amps, 1.0).slope, fit_phase(phases, spin_sign).gamma0_deg, still};
+}
+
 }  // namespace
 
 LinearFit fit_through_origin(const std::vector<double>& x, const std::vector<double>& y) {
@@ -189,8 +213,9 @@ StandSweepResult run_stand_sweep(const StandSweepOptions& o) {
   const int per_throttle = static_cast<int>(o.amplitudes.size()) + o.n_phases +
                            static_cast<int>(o.inflows_m_s.size() - 1) *
                                (static_cast<int>(o.inflow_amplitudes.size()) + o.inflow_phases);
+  const int per_cyclic_fit = 1 + static_cast<int>(o.inflow_amplitudes.size()) + o.inflow_phases;
   const int total = n_fractions * (4 + per_throttle) +
-                    static_cast<int>(o.convergence_dts.size()) * 6 + 5;
+                    static_cast<int>(o.convergence_dts.size()) * 6 + 5 + 2 * per_cyclic_fit;
   Progress progress("hongsim stand", total, o.quiet);
 
   // 1. Nominal throttles for each thrust level.
@@ -213,7 +238,7 @@ StandSweepResult run_stand_sweep(const StandSweepOptions& o) {
   const int n_dt = static_cast<int>(o.convergence_dts.size());
   r.convergence.resize(n_dt);
   for (auto& t : r.throttles) t.inflow.resize(n_inflow);
-  run_parallel(n_sweep_jobs + n_dt + 3, o.threads, [&](int job) {
+  run_parallel(n_sweep_jobs + n_dt + 4, o.threads, [&](int job) {
     if (job < n_sweep_jobs) {
       ThrottleResult& tr = r.throttles[job / n_inflow];
       const double v = o.inflows_m_s[job % n_inflow];
@@ -263,6 +288,22 @@ StandSweepResult run_stand_sweep(const StandSweepOptions& o) {
       StandRig rig(std::move(m), o.rig);
       r.locked_hinges = rig.measure({hover_throttle, 0.1, 0, 0, 0});
       progress.advance();
+    } else if (job == n_sweep_jobs + n_dt + 3) {
+      IncidenceResult& inc = r.incidence;
+      inc.throttle = r.throttles.back().throttle;
+      inc.speed_m_s = o.incidence_speed_m_s;
+      inc.incidence_deg = o.incidence_deg;
+      const double v_axial = o.incidence_speed_m_s * std::cos(o.incidence_deg * kDeg);
+      const double v_inplane = o.incidence_speed_m_s * std::sin(o.incidence_deg * kDeg);
+      StandRig rig(stand_model(o), o.rig);
+      const CyclicFit at = fit_cyclic_relative(rig, o, inc.throttle, v_axial, v_inplane, r.spin_sign, progress);
+      const CyclicFit axial = fit_cyclic_relative(rig, o, inc.throttle, v_axial, 0, r.spin_sign, progress);
+      inc.k_a = at.k_a;
+      inc.gamma0_deg = at.gamma0_deg;
+      inc.k_a_axial = axial.k_a;
+      inc.gamma0_axial_deg = axial.gamma0_deg;
+      inc.hub_moment_R_n_m[0] = at.still.moment_R_n_m[0];
+      inc.hub_moment_R_n_m[1] = at.still.moment_R_n_m[1];
     } else {
       ModelPtr m = stand_model(o);
       set_hinge_skew(m.get(), 0);

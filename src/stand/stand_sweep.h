@@ -22,6 +22,9 @@ struct StandSweepOptions {
   std::vector<double> inflows_m_s{0, 3, 6, 9};
   std::vector<double> inflow_amplitudes{0.05, 0.10};
   int inflow_phases = 4;
+  // Incidence study at the highest thrust fraction: the air meets the shaft at incidence_deg,
+  // as in the transition (-65 deg pitch at 9.6 m/s: 25 deg between flow and shaft).
+  double incidence_speed_m_s = 9.6, incidence_deg = 25;
   std::vector<double> convergence_dts{4e-4, 2e-4, 1e-4, 5e-5, 2.5e-5};
   StandOptions rig;
   int threads = 2;
@@ -40,6 +43,15 @@ struct PhaseFit { double gamma0_deg, rms_deg; };
 PhaseFit fit_phase(const std::vector<PhasePoint>& points, double spin_sign);
 
 struct InflowResult { double v_axial, k_a, gamma0_deg, thrust_n, speed_rad_s; };
+
+// The cyclic at incidence against the same axial inflow without the in-plane part. Moments
+// are taken relative to the A = 0 hub moment at the same inflow (the uncommanded one).
+struct IncidenceResult {
+  double throttle, speed_m_s, incidence_deg;
+  double k_a, gamma0_deg;              // at incidence
+  double k_a_axial, gamma0_axial_deg;  // axial component only
+  double hub_moment_R_n_m[2];          // A = 0 at incidence, rotor frame
+};
 
 struct ThrottleResult {
   double thrust_fraction, throttle;
@@ -71,6 +83,7 @@ struct StandSweepResult {
   double converged_dt;
   StandMeasurement locked_hinges;  // at hover, A = 0.1: the cyclic moment must vanish
   StandMeasurement zero_skew;
+  IncidenceResult incidence;
 };
 
 StandSweepResult run_stand_sweep(const StandSweepOptions& options);
