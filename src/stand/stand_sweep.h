@@ -1,8 +1,9 @@
 #pragma once
 // `hongsim stand`: the test-stand campaign the paper's authors ran to calibrate their mixer,
 // on the virtual stand. Sweeps amplitude A, commanded phase phi, nominal throttle C and
-// axial inflow, and the rotor at incidence; fits K_a and gamma0; measures the lead-lag mode; runs the dt convergence
-// study. The results carry everything the hinge-dynamics validation report needs.
+// axial inflow, and the rotor at incidence; fits K_a and gamma0; measures the lead-lag mode;
+// runs the dt convergence study. The results carry everything the hinge-dynamics validation
+// report needs.
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <vector>
