@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/flight_log.h"
+#include "io/json_file.h"
 #include "render/scenario_video.h"
 #include "sim/metrics.h"
 #include "sim/runner.h"
@@ -92,7 +93,9 @@ TEST(FlightRun, LogHasTheDesignColumnsAndASidecar) {
   const RunResult r = quick_run("hover_cea.yaml", {"duration=0.5"}, "columns");
   const io::FlightLog log = io::read_flight_log(r.log_csv);  // throws if a required column is missing
   EXPECT_EQ(log.rows(), 101u);  // 200 Hz over 0.5 s, both ends
-  EXPECT_TRUE(std::filesystem::exists(r.log_csv.parent_path() / "log.json"));
+  const nlohmann::json side = io::read_json(r.log_csv.parent_path() / "log.json");
+  EXPECT_EQ(side["status"], "ok");
+  EXPECT_DOUBLE_EQ(side["estimator"]["velocity_noise_m_s"].get<double>(), EstimatorParams{}.velocity_noise_m_s);
   EXPECT_TRUE(std::filesystem::exists(r.log_csv.parent_path() / "metrics.json"));
 }
 

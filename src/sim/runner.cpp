@@ -45,10 +45,16 @@ void write_sidecar(const Scenario& s, const RunOptions& o, const FlightRig& rig,
   j["mixer_config"] = rig.mixer_config();
   if (!s.mixer_from_stand.empty()) j["mixer_from_stand"] = s.mixer_from_stand.string();
   j["seed"] = seed;
+  const EstimatorParams& e = s.estimator;
+  j["estimator"] = {{"mocap_rate_hz", e.mocap_rate_hz}, {"mocap_latency_s", e.mocap_latency_s},
+                    {"mocap_noise_m", e.mocap_noise_m}, {"velocity_noise_m_s", e.velocity_noise_m_s},
+                    {"velocity_noise_tau_s", e.velocity_noise_tau_s},
+                    {"attitude_noise_deg", e.attitude_noise_rad * 180 / M_PI}};
+  if (s.stop_at_speed_m_s > 0) j["stop_at_speed_m_s"] = s.stop_at_speed_m_s;
   j["build"] = {{"version", HONGSIM_VERSION}, {"compiler", __VERSION__}, {"mujoco", mj_version()}};
   j["rates_hz"] = {{"physics", 1.0 / sim.model()->opt.timestep}, {"imu", 1000}, {"encoder", 910},
                    {"mixer", 1000}, {"rate_control", 1000}, {"attitude_control", 250},
-                   {"position_control", 100}, {"mocap", 100}, {"servo_pwm", 50}, {"log", s.log_rate_hz}};
+                   {"position_control", 100}, {"mocap", e.mocap_rate_hz}, {"servo_pwm", 50}, {"log", s.log_rate_hz}};
   j["status"] = status;
   if (!message.empty()) j["message"] = message;
   io::write_json(o.out_dir / "log.json", j);
