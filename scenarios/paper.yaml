@@ -14,10 +14,11 @@ comparisons:
        hold: CEA ground 4.4x pedestal, 2.6x SEA."}
   - {id: takeoff_pos.x_err_max_m, metric: x_err_max_m, sea: takeoff_pos_sea.yaml, cea: takeoff_pos_cea.yaml,
      paper_sea: 0.04, paper_cea: 0.79, better: sea_lower, sea_over_cea_max: 0.15,
-     why: "SEA's error is 15 % of CEA's (0.8 vs 5.4 cm; paper 5 %), both an order of magnitude smaller than the
-       paper's: the near-ground pitch disturbance (centre-of-mass offset 2 mm + ground_pitch_disturbance
-       1 % T D) is an estimate, and the take-off ramp lifts the vehicle out of ground effect (h/D > 0.3)
-       within ~0.3 s."}
+     why: "SEA's error is 16 % of CEA's at seed 1 (0.9 vs 5.4 cm; the issue asks <= 15 %, the paper has 5 %);
+       SEA's seed-to-seed spread is 0.2 cm (23 %), so the ratio is 12-20 % over seeds 1-5: met or missed by noise.
+       Both are an order of magnitude smaller than the paper's: the near-ground pitch disturbance
+       (centre-of-mass offset 2 mm + ground_pitch_disturbance 1 % T D) is an estimate, and the take-off ramp
+       lifts the vehicle out of ground effect (h/D > 0.3) within ~0.3 s."}
   - {id: takeoff_pos.pitch_err_max_deg, metric: pitch_err_max_deg, sea: takeoff_pos_sea.yaml, cea: takeoff_pos_cea.yaml,
      paper_sea: null, paper_cea: 14.7, better: sea_lower}
   - {id: figure8.pos_err_median_cm, metric: pos_err_median_cm, sea: figure8_sea.yaml, cea: figure8_cea.yaml,
@@ -25,28 +26,29 @@ comparisons:
   - {id: figure8.pos_err_max_cm, metric: pos_err_max_cm, sea: figure8_sea.yaml, cea: figure8_cea.yaml,
      paper_sea: 38.91, paper_cea: 40.64, better: sea_lower}
   - {id: figure8.yaw_err_median_deg, metric: yaw_err_median_deg, sea: figure8_sea.yaml, cea: figure8_cea.yaml,
-     paper_sea: 19.5, paper_cea: 27.1, better: sea_lower}
+     paper_sea: 19.5, paper_cea: 27.1, better: sea_lower,
+     why: "Neither actuation saturates an elevon in the simulated figure of eight (0.0 % of the time for both),
+       so yaw has the same loop and the same authority in SEA and CEA. Flown with CEA's position gains SEA's
+       errors equal CEA's (median 5.07 vs 5.01 deg, max 22.6 vs 23.4); with its own, stiffer ones (2.2 / 5.0,
+       the step-task rule) the tilt demands are sharper and its median yaw error is 0.5 deg higher. The
+       paper's explanation, CEA's elevons saturating under the shared pitch demand, needs pitch demands near
+       the elevons' 0.67 N m; ours stay well below it."}
   - {id: figure8.yaw_err_max_deg, metric: yaw_err_max_deg, sea: figure8_sea.yaml, cea: figure8_cea.yaml,
-     paper_sea: 87.9, paper_cea: 119.3, better: sea_lower}
+     paper_sea: 87.9, paper_cea: 119.3, better: sea_lower,
+     why: "As for the median: equal at equal position gains (22.6 vs 23.4 deg), no elevon saturation."}
   - {id: wind_hover.x_err_median_cm, metric: x_err_median_cm, sea: wind_hover_sea.yaml, cea: wind_hover_cea.yaml,
      paper_sea: 1.77, paper_cea: 3.83, better: sea_lower}
   - {id: wind_hover.x_err_max_cm, metric: x_err_max_cm, sea: wind_hover_sea.yaml, cea: wind_hover_cea.yaml,
      paper_sea: 6.60, paper_cea: 7.92, better: sea_lower}
   - {id: wind_hover.pitch_err_median_deg, metric: pitch_err_median_deg, sea: wind_hover_sea.yaml, cea: wind_hover_cea.yaml,
      paper_sea: 1.32, paper_cea: 1.09, better: sea_higher,
-     why: "Equal within 2 % (0.53 vs 0.54 deg), neither actuation saturates an elevon (0.0 % of the time):
+     why: "Both small and close (SEA 0.47, CEA 0.54 deg), neither saturates an elevon (0.0 % of the time):
        with the elevons carrying only the flap's share of the cross-flow load (session 3) the fans' nose
-       moment stays well inside both the elevons' and the cyclic's authority, so the paper's small difference
-       (SEA 1.3, CEA 1.1 deg) has no counterpart here."}
+       moment stays well inside both the elevons' and the cyclic's authority. The errors are the attitude loop
+       trailing a setpoint that the position loop moves with the estimator's 2 cm/s velocity noise; the paper's
+       SEA 1.3 vs CEA 1.1 deg has no counterpart here."}
   - {id: wind_hover.pitch_err_max_deg, metric: pitch_err_max_deg, sea: wind_hover_sea.yaml, cea: wind_hover_cea.yaml,
-     paper_sea: 4.08, paper_cea: 5.78, better: sea_lower,
-     why: "Neither saturates an elevon (0.0 % of the time). The maxima are the attitude loop trailing a setpoint
-       that the position loop moves with the estimator's velocity noise (2 cm/s white at 100 Hz): the pitch
-       setpoint jumps by 0.68 deg rms from one 5 ms log row to the next for SEA, 0.46 for CEA, the ratio of their
-       velocity gains MPC_XY_VEL_P_ACC 6.0 / 4.0 (tuned on the still-air step, docs/tuning.md), while the
-       pitch itself moves 0.02 deg per row. The paper's CEA maximum came from elevon saturation, which the fans
-       here do not cause. With the velocity error coloured as EKF2's output (estimator.velocity_noise_tau_s
-       0.25 s, same 2 cm/s) both grow (SEA 3.4, CEA 2.9 deg): docs/flight.md."}
+     paper_sea: 4.08, paper_cea: 5.78, better: sea_lower}
   - {id: wind_step_x.yaw_err_max_deg, metric: yaw_err_max_deg, sea: wind_step_x_sea.yaml, cea: wind_step_x_cea.yaml,
      paper_sea: null, paper_cea: 31.2, better: sea_lower}
   - {id: wind_step_x.roll_err_max_deg, metric: roll_err_max_deg, sea: wind_step_x_sea.yaml, cea: wind_step_x_cea.yaml,

@@ -8,5 +8,5 @@ control:
   # Position gains tuned on scenarios/tuning/step_x (1 m steps in still air) with the rule
   # both actuations share (docs/tuning.md): the smallest rms error with <= 10 cm overshoot
   # whose grid neighbours also keep it and stay within 1.5x.
-  MPC_XY_P: 1.8
-  MPC_XY_VEL_P_ACC: 6.0
+  MPC_XY_P: 2.2
+  MPC_XY_VEL_P_ACC: 5.0
