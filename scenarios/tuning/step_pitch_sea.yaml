@@ -1,0 +1,2 @@
+base: [../common/sea.yaml, step_pitch.yaml]
+name: tuning_step_pitch_sea
