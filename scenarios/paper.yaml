@@ -30,7 +30,9 @@ comparisons:
      why: "Neither actuation saturates an elevon in the simulated figure of eight (0.0 % of the time for both),
        so yaw has the same loop and the same authority in SEA and CEA. Flown with CEA's position gains SEA's
        errors equal CEA's (median 5.07 vs 5.01 deg, max 22.6 vs 23.4); with its own, stiffer ones (2.2 / 5.0,
-       the step-task rule) the tilt demands are sharper and its median yaw error is 0.5 deg higher. The
+       the step-task rule) the tilt demands are sharper and its median yaw error is 0.5 deg higher. Without
+       the yaw-rate feed-forward (the paper lists position, velocity and acceleration as its setpoints) both
+       trail by 36 deg median, equal again and still unsaturated. The
        paper's explanation, CEA's elevons saturating under the shared pitch demand, needs pitch demands near
        the elevons' 0.67 N m; ours stay well below it."}
   - {id: figure8.yaw_err_max_deg, metric: yaw_err_max_deg, sea: figure8_sea.yaml, cea: figure8_cea.yaml,
