@@ -33,6 +33,13 @@ TEST(PaperSuiteLong, EveryExperimentFliesAndTheRecordedDirectionsHold) {
       }
   }
   EXPECT_EQ(counted, 15);
+  // Elevon commands per run: never past the mixers' 30 deg limit; the 95th percentile below
+  // the largest.
+  ASSERT_EQ(j["elevon_command_max_deg"].size(), 14u);
+  for (const auto& [run, peak] : j["elevon_command_max_deg"].items()) {
+    EXPECT_LE(peak.get<double>(), 30.0 + 1e-9) << run;
+    EXPECT_LE(j["elevon_command_p95_deg"][run].get<double>(), peak.get<double>()) << run;
+  }
   EXPECT_GE(matches, 11);  // 11 of 15 (session 3)
   EXPECT_TRUE(std::filesystem::exists(dir.path / "report.md"));
 }

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -9,6 +10,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "io/atomic_file.h"
 #include "io/flight_log.h"
@@ -208,18 +210,35 @@ PaperResult run_paper_suite(const PaperOptions& o) {
                                                                  : nlohmann::json(nullptr)},
                            {"why", c.why}});
   }
-  nlohmann::json saturation, failures = nlohmann::json::object();
-  for (const auto& r : result.runs) {
-    saturation[r.name] = r.elevon_saturated_fraction;
-    if (!r.error.empty()) failures[r.name] = r.error;
-  }
-  io::write_json(o.out_dir / "paper.json",
-                 {{"comparisons", comparisons}, {"elevon_saturated_fraction", saturation}, {"failed_runs", failures}});
-
   std::map<std::string, io::FlightLog> logs;
   for (const auto& r : result.runs)
     if (r.error.empty()) logs.emplace(r.name, io::read_flight_log(r.log_csv));
   write_figures(o.out_dir, logs);
+
+  // How hard the elevons work: saturation is the paper's explanation, the deflection
+  // percentiles show how close a run came to it.
+  struct Deflection { double p95_deg, max_deg; };
+  std::map<std::string, Deflection> deflection;
+  for (const auto& [name, log] : logs) {
+    std::vector<double> d;
+    for (const char* col : {"servo_cmd1", "servo_cmd2"})
+      for (double v : log.column(col)) d.push_back(std::fabs(v) * 180 / M_PI);
+    std::sort(d.begin(), d.end());
+    if (!d.empty()) deflection[name] = {d[static_cast<std::size_t>(0.95 * (d.size() - 1))], d.back()};
+  }
+  nlohmann::json saturation, p95 = nlohmann::json::object(), peak = nlohmann::json::object(),
+                             failures = nlohmann::json::object();
+  for (const auto& r : result.runs) {
+    saturation[r.name] = r.elevon_saturated_fraction;
+    if (deflection.count(r.name)) {
+      p95[r.name] = deflection.at(r.name).p95_deg;
+      peak[r.name] = deflection.at(r.name).max_deg;
+    }
+    if (!r.error.empty()) failures[r.name] = r.error;
+  }
+  io::write_json(o.out_dir / "paper.json",
+                 {{"comparisons", comparisons}, {"elevon_saturated_fraction", saturation},
+                  {"elevon_command_p95_deg", p95}, {"elevon_command_max_deg", peak}, {"failed_runs", failures}});
 
   std::ostringstream md;
   md << "# hongsim paper: SEA vs CEA, simulation next to the paper\n\n"
@@ -252,10 +271,18 @@ PaperResult run_paper_suite(const PaperOptions& o) {
     if (disagrees) md << "- **" << c.id << "**: " << (c.why.empty() ? "(no explanation recorded)" : c.why) << "\n";
   }
   md << "\n"
-     << "## Elevon saturation (the paper's explanation, measured)\n\n| run | share of time with an elevon at its limit |\n|---|---|\n";
-  for (const auto& r : result.runs)
+     << "## Elevon saturation (the paper's explanation, measured)\n\n"
+     << "| run | share of time with an elevon at its limit | elevon command, 95th percentile (deg) | "
+        "largest (deg) |\n|---|---|---|---|\n";
+  for (const auto& r : result.runs) {
     md << "| " << r.name << " | "
-       << (r.error.empty() ? fmt(100 * r.elevon_saturated_fraction, 1) + " %" : "failed: " + r.error) << " |\n";
+       << (r.error.empty() ? fmt(100 * r.elevon_saturated_fraction, 1) + " %" : "failed: " + r.error);
+    if (deflection.count(r.name))
+      md << " | " << fmt(deflection.at(r.name).p95_deg, 1) << " | " << fmt(deflection.at(r.name).max_deg, 1);
+    else
+      md << " | - | -";
+    md << " |\n";
+  }
   md << "\n## Figures\n\n";
   for (const char* f : {"takeoff_att_pitch_error", "takeoff_pos_x_error", "takeoff_pos_pitch_error",
                         "figure8_top_view", "figure8_3d", "figure8_position_error_box", "figure8_yaw_error_box",
