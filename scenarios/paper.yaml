@@ -27,8 +27,9 @@ comparisons:
      paper_sea: 38.91, paper_cea: 40.64, better: sea_lower}
   - {id: figure8.yaw_err_median_deg, metric: yaw_err_median_deg, sea: figure8_sea.yaml, cea: figure8_cea.yaml,
      paper_sea: 19.5, paper_cea: 27.1, better: sea_lower,
-     why: "Neither actuation saturates an elevon in the simulated figure of eight (0.0 % of the time for both),
-       so yaw has the same loop and the same authority in SEA and CEA. Flown with CEA's position gains SEA's
+     why: "Neither actuation saturates an elevon in the simulated figure of eight (0.0 % of the time for both;
+       CEA's commands reach 25.6 deg at most, 95th percentile 15.3, SEA's 18.5 / 12.1, of 30), so yaw has the
+       same loop and the same authority in SEA and CEA. Flown with CEA's position gains SEA's
        errors equal CEA's (median 5.07 vs 5.01 deg, max 22.6 vs 23.4); with its own, stiffer ones (2.2 / 5.0,
        the step-task rule) the tilt demands are sharper and its median yaw error is 0.5 deg higher. Without
        the yaw-rate feed-forward (the paper lists position, velocity and acceleration as its setpoints) both
