@@ -20,26 +20,26 @@ ThrustScale scale() {
 
 TEST(TransitionThrust, HoverThrustWithoutErrorAndFeedbackOverTheVerticalShare) {
   PositionControlParams p;
-  TransitionThrust law(p, scale());
-  EXPECT_NEAR(law.update(0, 1, 0.01), kMass * kOneG, 1e-12);
+  TransitionThrust law(p);
+  EXPECT_NEAR(law.update(0, 1, scale(), 0.01), kMass * kOneG, 1e-12);
   law.reset();
   // Sinking at 0.5 m/s: e_vz = -0.5 (NED, v_z = +0.5 down), first update (no integral yet).
   const double e = -0.5, cos_tilt = std::cos(65 * M_PI / 180);
-  const double f = law.update(e, cos_tilt, 0.01);
+  const double f = law.update(e, cos_tilt, scale(), 0.01);
   EXPECT_NEAR(f, kMass * kOneG - kMass * p.MPC_Z_VEL_P_ACC * e / cos_tilt, 1e-9);
   // The tilt's share is floored at 0.3 (the thrust axis near horizontal).
   law.reset();
-  EXPECT_NEAR(law.update(e, 0.0, 0.01), kMass * kOneG - kMass * p.MPC_Z_VEL_P_ACC * e / 0.3, 1e-9);
+  EXPECT_NEAR(law.update(e, 0.0, scale(), 0.01), kMass * kOneG - kMass * p.MPC_Z_VEL_P_ACC * e / 0.3, 1e-9);
 }
 
 TEST(TransitionThrust, IntegratorTrimsASteadyLoadAndDoesNotWindUpAtTheLimit) {
   PositionControlParams p;
-  TransitionThrust law(p, scale());
+  TransitionThrust law(p);
   // A vehicle whose wing carries a third of the weight: thrust settles at 2/3 m g.
   double vz = 0, f = 0;
   const double dt = 0.01;
   for (int k = 0; k < 3000; ++k) {
-    f = law.update(-vz, 1, dt);
+    f = law.update(-vz, 1, scale(), dt);
     vz += (kOneG - (f + kMass * kOneG / 3) / kMass) * dt;  // NED: + down
   }
   EXPECT_NEAR(f, 2.0 / 3.0 * kMass * kOneG, 1e-3);
@@ -48,8 +48,8 @@ TEST(TransitionThrust, IntegratorTrimsASteadyLoadAndDoesNotWindUpAtTheLimit) {
   // limit as soon as the vehicle stops sinking.
   law.reset();
   const double f_max = scale().newtons(p.MPC_THR_MAX);
-  for (int k = 0; k < 1000; ++k) EXPECT_NEAR(law.update(-10.0, 1, dt), f_max, 1e-9);
-  EXPECT_LT(law.update(0.0, 1, dt), f_max);
+  for (int k = 0; k < 1000; ++k) EXPECT_NEAR(law.update(-10.0, 1, scale(), dt), f_max, 1e-9);
+  EXPECT_LT(law.update(0.0, 1, scale(), dt), f_max);
 }
 
 }  // namespace

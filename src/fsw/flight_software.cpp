@@ -50,7 +50,7 @@ FlightSoftware::FlightSoftware(const Simulation& sim, const FlightSoftwareConfig
       position_(config.control.position, 1.0),
       attitude_(config.control.attitude),
       rates_(config.control.rate, config.rate_loop_hz, Eigen::Matrix3d::Identity()),
-      transition_thrust_(config.control.position, control::ThrustScale{}),
+      transition_thrust_(config.control.position),
       mixer_(MixerPlugin::load(config.mixer, config.mixer_config)),
       imu_timer_(imu_.params().rate_hz),
       position_timer_(config.position_rate_hz),
@@ -61,7 +61,6 @@ FlightSoftware::FlightSoftware(const Simulation& sim, const FlightSoftwareConfig
   mass_ = m->body_subtreemass[airframe_body_];
   inertia_B_ = vehicle_inertia_B(m, airframe_body_);
   position_.set_vehicle(mass_);
-  transition_thrust_ = control::TransitionThrust(config_.control.position, position_.thrust_scale());
   rates_.set_inertia(inertia_B_);
   gyro_adr_ = m->sensor_adr[require_id(m, mjOBJ_SENSOR, "imu_gyro")];
   accel_adr_ = m->sensor_adr[require_id(m, mjOBJ_SENSOR, "imu_accel")];
@@ -119,7 +118,7 @@ void FlightSoftware::run_position(double t) {
     // (control/transition_thrust.h).
     const auto& g = config_.control.position;
     const double e_vz = g.MPC_Z_P * (setpoint_.p_N.z() - x.p_N.z()) - x.v_N.z();  // NED, + down
-    const double f = transition_thrust_.update(e_vz, tilt_cos(x.q_NB), 1.0 / config_.position_rate_hz);
+    const double f = transition_thrust_.update(e_vz, tilt_cos(x.q_NB), scale, 1.0 / config_.position_rate_hz);
     const Eigen::Quaterniond q_d = frames::quat_from_rpy(setpoint_.roll, setpoint_.pitch, setpoint_.yaw);
     attitude_.set_attitude_setpoint(q_d, f);
     return;

@@ -22,12 +22,12 @@ ModelPtr stand_model(const StandSweepOptions& o, double dt = 0) {
   return m;
 }
 
-std::vector<PhasePoint> phase_points(StandRig& rig, double throttle, double amplitude,
-                                     int n, double v_axial, Progress& progress) {
+std::vector<PhasePoint> phase_points(StandRig& rig, double throttle, double amplitude, int n, double v_axial,
+                                     Progress& progress, double v_inplane = 0) {
   std::vector<PhasePoint> out;
   for (int i = 0; i < n; ++i) {
     const double phi = 360.0 * i / n;
-    out.push_back({phi, rig.measure({throttle, amplitude, phi, 0, v_axial})});
+    out.push_back({phi, rig.measure({throttle, amplitude, phi, 0, v_axial, v_inplane})});
     progress.advance();
   }
   return out;
@@ -40,12 +40,14 @@ LinearFit fit_amplitudes(const std::vector<AmplitudePoint>& pts, double max_a) {
   return fit_through_origin(x, y);
 }
 
-// K_a and gamma0 from amplitudes at phi = 0 and a phase sweep, each moment taken relative to
-// the A = 0 one (at incidence the hub carries an uncommanded moment).
+// K_a and gamma0 in an inflow from the inflow amplitudes at phi = 0 and a short phase sweep,
+// each moment taken relative to the A = 0 one (at incidence the hub carries an uncommanded
+// moment; in axial inflow it is zero).
 struct CyclicFit { double k_a, gamma0_deg; StandMeasurement still; };
-CyclicFit fit_cyclic_relative(StandRig& rig, const StandSweepOptions& o, double throttle, double v_axial,
-                              double v_inplane, double spin_sign, Progress& progress) {
+CyclicFit fit_cyclic(StandRig& rig, const StandSweepOptions& o, double throttle, double v_axial, double v_inplane,
+                     double spin_sign, Progress& progress) {
   const StandMeasurement still = rig.measure({throttle, 0, 0, 0, v_axial, v_inplane});
+  progress.advance();
   auto relative = [&](StandMeasurement m) {
     m.moment_R_n_m[0] -= still.moment_R_n_m[0];
     m.moment_R_n_m[1] -= still.moment_R_n_m[1];
@@ -54,13 +56,13 @@ CyclicFit fit_cyclic_relative(StandRig& rig, const StandSweepOptions& o, double 
     return m;
   };
   std::vector<AmplitudePoint> amps;
-  for (double a : o.inflow_amplitudes) amps.push_back({a, relative(rig.measure({throttle, a, 0, 0, v_axial, v_inplane}))});
-  std::vector<PhasePoint> phases;
-  for (int i = 0; i < o.inflow_phases; ++i) {
-    const double phi = 360.0 * i / o.inflow_phases;
-    phases.push_back({phi, relative(rig.measure({throttle, o.phase_amplitude, phi, 0, v_axial, v_inplane}))});
+  for (double a : o.inflow_amplitudes) {
+    amps.push_back({a, relative(rig.measure({throttle, a, 0, 0, v_axial, v_inplane}))});
+    progress.advance();
   }
-  progress.advance(1 + static_cast<int>(o.inflow_amplitudes.size()) + o.inflow_phases);
+  std::vector<PhasePoint> phases =
+      phase_points(rig, throttle, o.phase_amplitude, o.inflow_phases, v_axial, progress, v_inplane);
+  for (PhasePoint& p : phases) p.m = relative(p.m);
   return {fit_amplitudes(amps, 1.0).slope, fit_phase(phases, spin_sign).gamma0_deg, still};
 }
 
@@ -210,10 +212,9 @@ StandSweepResult run_stand_sweep(const StandSweepOptions& o) {
     r.spin_sign = find_rotors(m.get()).at(0).spin_sign;
   }
   const int n_fractions = static_cast<int>(o.thrust_fractions.size());
-  const int per_throttle = static_cast<int>(o.amplitudes.size()) + o.n_phases +
-                           static_cast<int>(o.inflows_m_s.size() - 1) *
-                               (static_cast<int>(o.inflow_amplitudes.size()) + o.inflow_phases);
   const int per_cyclic_fit = 1 + static_cast<int>(o.inflow_amplitudes.size()) + o.inflow_phases;
+  const int per_throttle = static_cast<int>(o.amplitudes.size()) + o.n_phases +
+                           static_cast<int>(o.inflows_m_s.size() - 1) * per_cyclic_fit;
   const int total = n_fractions * (4 + per_throttle) +
                     static_cast<int>(o.convergence_dts.size()) * 6 + 5 + 2 * per_cyclic_fit;
   Progress progress("hongsim stand", total, o.quiet);
@@ -254,16 +255,8 @@ StandSweepResult run_stand_sweep(const StandSweepOptions& o) {
         const StandMeasurement& still = tr.at_amplitude(0);
         tr.inflow[job % n_inflow] = {0, tr.k_a.slope, tr.phase.gamma0_deg, still.thrust_n, still.speed_rad_s};
       } else {
-        std::vector<AmplitudePoint> amps;
-        for (double a : o.inflow_amplitudes) {
-          amps.push_back({a, rig.measure({tr.throttle, a, 0, 0, v})});
-          progress.advance();
-        }
-        const auto phases = phase_points(rig, tr.throttle, o.phase_amplitude, o.inflow_phases, v, progress);
-        const StandMeasurement still = rig.measure({tr.throttle, 0, 0, 0, v});
-        tr.inflow[job % n_inflow] = {v, fit_amplitudes(amps, 1.0).slope,
-                                     fit_phase(phases, r.spin_sign).gamma0_deg, still.thrust_n,
-                                     still.speed_rad_s};
+        const CyclicFit f = fit_cyclic(rig, o, tr.throttle, v, 0, r.spin_sign, progress);
+        tr.inflow[job % n_inflow] = {v, f.k_a, f.gamma0_deg, f.still.thrust_n, f.still.speed_rad_s};
       }
     } else if (job < n_sweep_jobs + n_dt) {
       const double dt = o.convergence_dts[job - n_sweep_jobs];
@@ -296,8 +289,8 @@ StandSweepResult run_stand_sweep(const StandSweepOptions& o) {
       const double v_axial = o.incidence_speed_m_s * std::cos(o.incidence_deg * kDeg);
       const double v_inplane = o.incidence_speed_m_s * std::sin(o.incidence_deg * kDeg);
       StandRig rig(stand_model(o), o.rig);
-      const CyclicFit at = fit_cyclic_relative(rig, o, inc.throttle, v_axial, v_inplane, r.spin_sign, progress);
-      const CyclicFit axial = fit_cyclic_relative(rig, o, inc.throttle, v_axial, 0, r.spin_sign, progress);
+      const CyclicFit at = fit_cyclic(rig, o, inc.throttle, v_axial, v_inplane, r.spin_sign, progress);
+      const CyclicFit axial = fit_cyclic(rig, o, inc.throttle, v_axial, 0, r.spin_sign, progress);
       inc.k_a = at.k_a;
       inc.gamma0_deg = at.gamma0_deg;
       inc.k_a_axial = axial.k_a;

@@ -17,16 +17,15 @@ namespace hongsim::control {
 
 class TransitionThrust {
  public:
-  // Thrust limits: 0.1 m g and MPC_THR_MAX through `scale`.
-  TransitionThrust(const PositionControlParams& params, const ThrustScale& scale);
+  explicit TransitionThrust(const PositionControlParams& params) : p_(params) {}
   void reset() { integral_ = 0; }
   // e_vz: vertical-velocity error (NED, + down, m/s), including the altitude P term;
-  // cos_tilt: vertical share of the thrust axis. Returns the thrust, N.
-  double update(double e_vz, double cos_tilt, double dt);
+  // cos_tilt: vertical share of the thrust axis; `scale` gives the mass and the thrust limits
+  // (0.1 m g and MPC_THR_MAX). Returns the thrust, N.
+  double update(double e_vz, double cos_tilt, const ThrustScale& scale, double dt);
 
  private:
   PositionControlParams p_;
-  double mass_, f_min_, f_max_;
   double integral_ = 0;  // m/s^2
 };
 
