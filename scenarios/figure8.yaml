@@ -9,6 +9,10 @@ start: {on: air, position: [0, 0, 1.2], yaw_deg: 45}
 duration: 30
 control:
   MPC_YAW_MODE: 3
+  # "the yaw angle is commanded to maintain the body x-axis same as the horizontal component
+  # of the velocity direction": the vehicle's velocity, as estimated (docs/flight.md, figure
+  # of eight: the trajectory's velocity gives 4x smaller maxima than the paper's 88/119 deg).
+  HS_YAW_VEL_SRC: 1
 trajectory:
   type: figure8
   center: [0, 0, 1.2]

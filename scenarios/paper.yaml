@@ -27,24 +27,14 @@ comparisons:
      paper_sea: 38.91, paper_cea: 40.64, better: sea_lower}
   - {id: figure8.yaw_err_median_deg, metric: yaw_err_median_deg, sea: figure8_sea.yaml, cea: figure8_cea.yaml,
      paper_sea: 19.5, paper_cea: 27.1, better: sea_lower, required_direction: true,
-     why: "Neither actuation saturates an elevon in the simulated figure of eight (0.0 % of the time for both;
-       CEA's commands reach 25.6 deg at most, 95th percentile 15.3, SEA's 18.5 / 12.1, of 30), so yaw has the
-       same loop and the same authority in SEA and CEA. Flown with CEA's position gains SEA's
-       errors equal CEA's (median 5.07 vs 5.01 deg, max 22.6 vs 23.4); with its own, stiffer ones (2.2 / 5.0,
-       the step-task rule) the tilt demands are sharper and its median yaw error is 0.5 deg higher. Without
-       the yaw-rate feed-forward (the paper lists position, velocity and acceleration as its setpoints) both
-       trail by 36 deg median, equal again and still unsaturated (with MC_YAW_P 4 / 5: 23.6 / 17.4 deg for
-       both; the paper's 19.5 / 27.1 lie in that range). The
-       paper's explanation, CEA's elevons saturating under the shared pitch demand, needs pitch demands near
-       the elevons' 0.67 N m; ours stay well below it. Nor is it the elevon travel (an estimate): with the
-       mixers' limit cut from 30 to 20 deg CEA's median stays below SEA's (5.3 vs 5.5 deg) while its wind
-       steps get worse (scripts/sensitivity.py mixer.elevon_max_deg 20 25)."}
+     why: "Depends on whose velocity the heading follows (docs/flight.md, figure of eight). With the vehicle's
+       own (HS_YAW_VEL_SRC 1, bundled) the setpoint carries CEA's larger tracking errors and CEA's elevons,
+       also carrying pitch, sit on their stop 9 % of the time (SEA's never): SEA 9.1 vs CEA 15.9 deg. With
+       the trajectory's smooth heading neither saturates and both are equal (5.5 vs 5.0 deg)."}
   - {id: figure8.yaw_err_max_deg, metric: yaw_err_max_deg, sea: figure8_sea.yaml, cea: figure8_cea.yaml,
      paper_sea: 87.9, paper_cea: 119.3, better: sea_lower, required_direction: true,
-     why: "As for the median: equal at equal position gains (22.6 vs 23.4 deg), no elevon saturation. The
-       estimates pull two ways here (scripts/sensitivity.py): a weaker flap carry-over (0.2 instead of 0.3,
-       less elevon moment) brings CEA's maximum just above SEA's (27.4 vs 27.1 deg) but takes the wind steps'
-       CEA yaw errors further from the paper (158 / 55 deg against 115 / 22; paper 31 / 22)."}
+     why: "As for the median: SEA 64.7 vs CEA 97.6 deg with the vehicle's own heading (the paper's scale),
+       23.6 vs 23.4 with the trajectory's, where no elevon saturates."}
   - {id: wind_hover.x_err_median_cm, metric: x_err_median_cm, sea: wind_hover_sea.yaml, cea: wind_hover_cea.yaml,
      paper_sea: 1.77, paper_cea: 3.83, better: sea_lower}
   - {id: wind_hover.x_err_max_cm, metric: x_err_max_cm, sea: wind_hover_sea.yaml, cea: wind_hover_cea.yaml,

@@ -273,6 +273,32 @@ TEST(FswControlPosition, YawAlongHorizontalVelocity) {
   EXPECT_EQ(pc.yaw_setpoint(), -0.7);
 }
 
+TEST(FswControlPosition, YawAlongEstimatedVelocity) {
+  // HS_YAW_VEL_SRC 1: the heading of the vehicle's own velocity, not the trajectory's, while
+  // the trajectory's yawspeed stays the feed-forward; slow flight holds the last heading.
+  PositionControlParams p = default_params().position;
+  p.MPC_YAW_MODE = 3;
+  p.HS_YAW_VEL_SRC = 1;
+  PositionControl pc(p, kMass);
+  TrajectorySetpoint sp;
+  sp.p_N = Vector3d::Zero();
+  sp.v_N = Vector3d(1.0, 0.0, 0.0);  // the trajectory heads north ...
+  sp.yawspeed = 0.3;
+  PositionState s;
+  s.v_N = Vector3d(0.0, 0.8, 0.0);   // ... the vehicle is flying east
+  pc.set_state(s);
+  pc.set_setpoint(sp);
+  ASSERT_TRUE(pc.update(0.02));
+  EXPECT_NEAR(pc.yaw_setpoint(), M_PI / 2, 1e-12);
+  EXPECT_EQ(pc.yawspeed_setpoint(), 0.3);
+  s.v_N = Vector3d(0.1, -0.1, 0.0);  // below HS_YAW_VEL_MIN
+  pc.set_state(s);
+  ASSERT_TRUE(pc.update(0.02));
+  EXPECT_NEAR(pc.yaw_setpoint(), M_PI / 2, 1e-12);
+  p.HS_YAW_VEL_SRC = 2;
+  EXPECT_THROW(pc.set_params(p), std::invalid_argument);
+}
+
 TEST(FswControlPosition, VelocityModeAndInvalidSetpoints) {
   const PositionControlParams p = default_params().position;
   Sim sim(p);

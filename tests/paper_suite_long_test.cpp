@@ -1,6 +1,6 @@
 // The full `hongsim paper` suite (label "long": ~2-3 min on 2 cores, not in CI's fast set;
 // run it with `ctest --test-dir build -L long`). It must fly every experiment without a
-// failed run and keep the comparisons that go the paper's way (10 of 15, session 2).
+// failed run and keep the comparisons that go the paper's way (13 of 15, session 5).
 #include <gtest/gtest.h>
 
 #include "experiments/paper_suite.h"
@@ -24,11 +24,11 @@ TEST(PaperSuiteLong, EveryExperimentFliesAndTheRecordedDirectionsHold) {
       ++counted;
       matches += c["direction_matches"].get<bool>();
     }
-    // The required outcomes that the simulation meets (session 4; not: the transition's
-    // pitch overshoot, 2.3 deg against <= 2, and the figure-of-eight yaw errors).
+    // The required outcomes that the simulation meets (session 5; not: the transition's
+    // pitch overshoot, 2.3 deg against <= 2).
     for (const char* id : {"takeoff_att.pitch_err_max_deg", "takeoff_att.pitch_err_max_deg_cea_pedestal",
-                           "takeoff_pos.x_err_max_m", "wind_step_x.yaw_err_max_deg", "wind_step_y.yaw_err_max_deg",
-                           "transition.speed_max_m_s"})
+                           "takeoff_pos.x_err_max_m", "figure8.yaw_err_median_deg", "figure8.yaw_err_max_deg",
+                           "wind_step_x.yaw_err_max_deg", "wind_step_y.yaw_err_max_deg", "transition.speed_max_m_s"})
       if (c["id"] == id) {
         EXPECT_TRUE(c["requirement_met"].get<bool>()) << id;
       }
@@ -41,7 +41,7 @@ TEST(PaperSuiteLong, EveryExperimentFliesAndTheRecordedDirectionsHold) {
     EXPECT_LE(peak.get<double>(), 30.0 + 1e-9) << run;
     EXPECT_LE(j["elevon_command_p95_deg"][run].get<double>(), peak.get<double>()) << run;
   }
-  EXPECT_GE(matches, 11);  // 11 of 15 (session 3)
+  EXPECT_GE(matches, 13);  // 13 of 15 (session 5)
   EXPECT_TRUE(std::filesystem::exists(dir.path / "report.md"));
 }
 

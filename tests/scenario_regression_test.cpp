@@ -34,7 +34,8 @@ struct ShortRun {
   std::vector<Expected> expected;
 };
 
-// Measured 2026-12-13 (session 4: elevon_ground_effect follows the stagnation-flow law,
+// Measured 2026-12-13 (session 5: the figure of eight's heading follows the estimated velocity;
+// session 4: elevon_ground_effect follows the stagnation-flow law,
 // 6 % of the elevon moment left standing; session 3: the elevons carry the flap's share of the
 // section load; the transition ends at 9.6 m/s; SEA's position gains 2.2 / 5.0).
 // scripts/measure_regression.py re-measures this table.
@@ -44,8 +45,8 @@ const std::vector<ShortRun> kRuns = {
     {"takeoff_att_cea_pedestal", 4, {{"pitch_err_max_deg", 0.3417, 0.0097}}},
     {"takeoff_pos_sea", 5, {{"x_err_max_m", 0.0088, 0.0020}, {"pitch_err_max_deg", 1.8776, 0.2314}}},
     {"takeoff_pos_cea", 5, {{"x_err_max_m", 0.2795, 0.0296}, {"pitch_err_max_deg", 21.7389, 1.9097}}},
-    {"figure8_sea", 12, {{"pos_err_median_cm", 5.1321, 0.0826}, {"yaw_err_median_deg", 4.0178, 0.0613}}},
-    {"figure8_cea", 12, {{"pos_err_median_cm", 10.1130, 0.0847}, {"yaw_err_median_deg", 3.8266, 0.0215}}},
+    {"figure8_sea", 12, {{"pos_err_median_cm", 5.0588, 0.1088}, {"yaw_err_median_deg", 7.1057, 0.1943}, {"yaw_err_max_deg", 64.7482, 1.0275}}},
+    {"figure8_cea", 12, {{"pos_err_median_cm", 8.1612, 0.2992}, {"yaw_err_median_deg", 10.7726, 0.6423}, {"yaw_err_max_deg", 90.4340, 1.6376}}},
     {"wind_hover_sea", 10, {{"x_err_median_cm", 10.9850, 0.0910}, {"pitch_err_max_deg", 2.3078, 0.3606}}},
     {"wind_hover_cea", 10, {{"x_err_median_cm", 11.4698, 0.2129}, {"pitch_err_max_deg", 2.6250, 0.4196}}},
     {"wind_step_x_sea", 18, {{"yaw_err_max_deg", 4.1596, 0.0675}, {"roll_err_max_deg", 3.4983, 0.1841}}},
@@ -103,13 +104,15 @@ TEST(ShortScenarioDirections, SeaBeatsCeaWhereThePaperSaysAndTheSimulationAgrees
   };
   // The required take-off ratios, over the bands: in attitude mode CEA on the ground
   // >= 2.5x SEA and >= 2.5x CEA on the pedestal (at seed 1 14x and 25x); in position mode
-  // SEA's x error <= 15 % of CEA's (3 % at seed 1). Both wind steps: SEA's yaw error below
-  // CEA's. (Figure-of-eight median yaw: not reproduced, SEA 4.0 vs CEA 3.8 deg.)
+  // SEA's x error <= 15 % of CEA's (3 % at seed 1). Figure of eight and both wind steps: SEA's
+  // yaw error below CEA's.
   EXPECT_GE(band("takeoff_att_cea_ground", "pitch_err_max_deg").lo, 2.5 * band("takeoff_att_sea_ground", "pitch_err_max_deg").hi);
   EXPECT_GE(band("takeoff_att_cea_ground", "pitch_err_max_deg").lo, 2.5 * band("takeoff_att_cea_pedestal", "pitch_err_max_deg").hi);
   EXPECT_LE(band("takeoff_pos_sea", "x_err_max_m").hi, 0.15 * band("takeoff_pos_cea", "x_err_max_m").lo);
   EXPECT_LT(band("wind_step_x_sea", "yaw_err_max_deg").hi, 0.5 * band("wind_step_x_cea", "yaw_err_max_deg").lo);
   EXPECT_LT(band("wind_step_y_sea", "yaw_err_max_deg").hi, band("wind_step_y_cea", "yaw_err_max_deg").lo);
+  EXPECT_LT(band("figure8_sea", "yaw_err_median_deg").hi, band("figure8_cea", "yaw_err_median_deg").lo);
+  EXPECT_LT(band("figure8_sea", "yaw_err_max_deg").hi, band("figure8_cea", "yaw_err_max_deg").lo);
   // Figure of eight: SEA tracks the path closer than CEA.
   EXPECT_LT(band("figure8_sea", "pos_err_median_cm").hi, band("figure8_cea", "pos_err_median_cm").lo);
 }

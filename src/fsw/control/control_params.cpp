@@ -64,6 +64,7 @@ const std::vector<ParamEntry>& entries() {
       HS_PARAM(position, MPC_ACC_HOR_MAX, "m/s^2", -kInf, kInf),
       HS_PARAM_INT(position, MPC_YAW_MODE, 0, 3),
       HS_PARAM(position, HS_YAW_VEL_MIN, "m/s", 0, kInf),
+      HS_PARAM_INT(position, HS_YAW_VEL_SRC, 0, 1),
       HS_PARAM(attitude, MC_ROLL_P, "1/s", 0, kInf),
       HS_PARAM(attitude, MC_PITCH_P, "1/s", 0, kInf),
       HS_PARAM(attitude, MC_YAW_P, "1/s", 0, kInf),

@@ -56,10 +56,14 @@ struct PositionControlParams {
                                     // (PX4 uses it in the trajectory generator; there is none
                                     // here, so it bounds the controller's horizontal demand.)
   // Heading. 0: yaw setpoint as given by the trajectory (NaN = current yaw, as PX4);
-  // 3: "along trajectory", yaw = atan2(v_E, v_N) of the velocity setpoint. Others rejected.
+  // 3: "along trajectory", yaw = atan2(v_E, v_N) of a velocity. Others rejected.
   int MPC_YAW_MODE = 0;
   double HS_YAW_VEL_MIN = 0.2;      // [m/s] MPC_YAW_MODE 3: below this horizontal speed the
                                     //        last yaw setpoint is held
+  // MPC_YAW_MODE 3, whose velocity: 0 the trajectory's (PX4 "along trajectory", a smooth
+  // setpoint), 1 the estimated velocity of the vehicle (ArduPilot's look-ahead yaw; the
+  // setpoint then moves with the vehicle's own tracking errors).
+  int HS_YAW_VEL_SRC = 0;
 };
 
 struct AttitudeControlParams {

@@ -40,6 +40,8 @@ void PositionControl::set_params(const PositionControlParams& p) {
     reject("MPC_THR_XY_MARG = " + std::to_string(p.MPC_THR_XY_MARG) + " is outside [0, 1]");
   if (p.HS_VEL_D_FF != 0 && p.HS_VEL_D_FF != 1)
     reject("HS_VEL_D_FF = " + std::to_string(p.HS_VEL_D_FF) + " must be 0 or 1");
+  if (p.HS_YAW_VEL_SRC != 0 && p.HS_YAW_VEL_SRC != 1)
+    reject("HS_YAW_VEL_SRC = " + std::to_string(p.HS_YAW_VEL_SRC) + " must be 0 or 1");
   if (p.MPC_YAW_MODE != 0 && p.MPC_YAW_MODE != 3)
     reject("MPC_YAW_MODE = " + std::to_string(p.MPC_YAW_MODE) + ": only 0 and 3 are supported");
   p_ = p;
@@ -182,7 +184,7 @@ void PositionControl::yaw_control() {
     yaw_hold_valid_ = true;
   }
   if (p_.MPC_YAW_MODE == 3) {
-    Vector2d v = input_.v_N.head<2>();
+    Vector2d v = p_.HS_YAW_VEL_SRC == 1 ? state_.v_N.head<2>() : input_.v_N.head<2>();
     if (!v.allFinite()) v = vel_sp_.head<2>();
     if (v.allFinite() && v.norm() > p_.HS_YAW_VEL_MIN) yaw_hold_ = std::atan2(v.y(), v.x());
     yaw_sp_ = yaw_hold_;

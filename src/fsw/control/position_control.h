@@ -22,9 +22,11 @@
 // scaled by the vehicle mass m; both f and |T| are output.
 // NaN setpoint components are "not controlled" exactly as in PX4 (e.g. NaN position with a
 // finite velocity = velocity control). Yaw: MPC_YAW_MODE 0 takes the setpoint's yaw (NaN:
-// current yaw); 3 = yaw along the horizontal velocity setpoint, atan2(v_E, v_N) of the
-// trajectory's velocity (or, if that is NaN, of the controller's v_sp) while its norm is
-// above HS_YAW_VEL_MIN, else the last yaw setpoint is held. Allocation-free in update().
+// current yaw); 3 = yaw along the horizontal velocity, atan2(v_E, v_N) of the trajectory's
+// velocity (HS_YAW_VEL_SRC 0; if it is NaN, of the controller's v_sp) or of the estimated
+// velocity (HS_YAW_VEL_SRC 1) while its norm is above HS_YAW_VEL_MIN, else the last yaw
+// setpoint is held. The trajectory's yawspeed stays the feed-forward either way.
+// Allocation-free in update().
 #include <Eigen/Dense>
 
 #include <cmath>
