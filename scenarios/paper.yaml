@@ -63,9 +63,10 @@ comparisons:
        to C = 0.9 (31 N from both rotors in the 9 m/s inflow, 36 A from the battery), so the amplitude is
        pinned at 0.1 by the throttle headroom (A <= 1 - C) as well as by A_max. With A_max 0.15 the mixer
        gets A = 0.11 and the overshoot is the same (2.3 deg). It is the start of a divergence, not an
-       overshoot: flown on (stop_at_speed 30) pitch falls to -82.6 deg by 14 m/s with A_max 0.1 and settles
-       near -70 deg with 0.15; above ~9 m/s the model has no trim at -65 deg, where the paper's aircraft
-       'always remained at 65 deg'. The in-plane flow costs little: hongsim
+       overshoot: flown on (stop_at_speed 30) pitch falls to -82.6 deg by 14 m/s with the cyclic on A_max
+       0.1; with A_max 0.15 and a pitch-rate integrator limit that carries the ~1 N m trim moment
+       (MC_PR_INT_LIM 25) it comes back to -65.6 deg by 15.6 m/s (A = 0.124), but the first 70 ms, and so
+       pitch_min, stay the same (docs/flight.md). The in-plane flow costs little: hongsim
        stand's incidence study (C = 0.71, 9.6 m/s at 25 deg to the shaft) gives K_a 5.52 N m against 5.59
        with the axial part alone. The gap behind it: the wing, post-stall at 25 deg, carries only ~9 N of the
        22 N weight at 9.6 m/s, so holding altitude takes 31 N of thrust, which also accelerates the aircraft

@@ -9,7 +9,8 @@ start: {on: air, position: [0, 0, 5.0], yaw_deg: 90}
 duration: 16
 # The paper's flight ended when the aircraft, still accelerating, reached 9.6 m/s; so does
 # this one. (Flown on, it keeps accelerating and pitch does not hold: the wing's nose-down
-# moment outgrows the cyclic from ~9 m/s on, pitch falls to -82 deg by 14 m/s, docs/flight.md.)
+# moment outgrows the cyclic's A_max 0.1 from ~9 m/s on, pitch falls to -82 deg by 14 m/s,
+# docs/flight.md.)
 stop_at_speed: 9.6
 trajectory:
   type: transition
