@@ -5,6 +5,7 @@
 
 #include "experiments/paper_suite.h"
 #include "io/json_file.h"
+#include "io/read_file.h"
 #include "support/scratch_dir.h"
 
 namespace hongsim {
@@ -42,7 +43,13 @@ TEST(PaperSuiteLong, EveryExperimentFliesAndTheRecordedDirectionsHold) {
     EXPECT_LE(j["elevon_command_p95_deg"][run].get<double>(), peak.get<double>()) << run;
   }
   EXPECT_GE(matches, 13);  // 13 of 15 (session 5)
-  EXPECT_TRUE(std::filesystem::exists(dir.path / "report.md"));
+  // The report lists each recorded reason once: under the disagreements or under what an
+  // agreement hangs on (the figure of eight's yaw: whose velocity the heading follows).
+  const std::string report = io::read_file(dir.path / "report.md");
+  const auto agreements = report.find("## What the agreements hang on");
+  ASSERT_NE(agreements, std::string::npos);
+  EXPECT_LT(report.find("**transition.pitch_min_deg**"), agreements);
+  EXPECT_GT(report.find("**figure8.yaw_err_median_deg**"), agreements);
 }
 
 }  // namespace

@@ -283,11 +283,16 @@ PaperResult run_paper_suite(const PaperOptions& o) {
           << " x CEA ";
     md << "| " << c.id << " | " << req.str() << "| " << (*c.requirement_met ? "yes" : "**no**") << " |\n";
   }
+  const auto disagrees = [](const PaperComparison& c) {
+    return (c.direction_matches && !*c.direction_matches) || (c.requirement_met && !*c.requirement_met);
+  };
   md << "\n## Where the simulation disagrees with the paper, and why\n\n";
-  for (const auto& c : result.comparisons) {
-    const bool disagrees = (c.direction_matches && !*c.direction_matches) || (c.requirement_met && !*c.requirement_met);
-    if (disagrees) md << "- **" << c.id << "**: " << (c.why.empty() ? "(no explanation recorded)" : c.why) << "\n";
-  }
+  for (const auto& c : result.comparisons)
+    if (disagrees(c)) md << "- **" << c.id << "**: " << (c.why.empty() ? "(no explanation recorded)" : c.why) << "\n";
+  // A reason recorded on a comparison that agrees says what the agreement hangs on.
+  md << "\n## What the agreements hang on\n\n";
+  for (const auto& c : result.comparisons)
+    if (!disagrees(c) && !c.why.empty()) md << "- **" << c.id << "**: " << c.why << "\n";
   md << "\n"
      << "## Elevon saturation (the paper's explanation, measured)\n\n"
      << "| run | share of time with an elevon at its limit | elevon command, 95th percentile (deg) | "
