@@ -56,10 +56,9 @@ double flat_plate_centre_of_pressure(double alpha_rad) {
   return a <= 0.5 * M_PI ? 0.325 + 0.175 * (2 * a / M_PI) : 1.0 - (0.325 + 0.175 * (2 * (M_PI - a) / M_PI));
 }
 
-AirfoilPolarTable::AirfoilPolarTable(const AirfoilPolarParams& p)
-    : inv_step_((kSize - 1) / (2 * M_PI)) {
-  for (int i = 0; i < kSize; ++i) {
-    const LiftDrag ld = airfoil_polar(p, -M_PI + i / inv_step_);
+AirfoilPolarTable::AirfoilPolarTable(const AirfoilPolarParams& p) {
+  for (int i = 0; i < AngleTable::kSize; ++i) {
+    const LiftDrag ld = airfoil_polar(p, AngleTable::angle(i));
     cl_[i] = ld.cl;
     cd_[i] = ld.cd;
   }

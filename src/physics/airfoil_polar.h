@@ -38,38 +38,41 @@ double flat_plate_centre_of_pressure(double alpha_rad);
 class AngleTable {
  public:
   static constexpr int kSize = 2881;
-  template <class F>
-  explicit AngleTable(F f) : inv_step_((kSize - 1) / (2 * M_PI)) {
-    for (int i = 0; i < kSize; ++i) v_[i] = f(-M_PI + i / inv_step_);
-  }
-  double operator()(double alpha_rad) const {  // alpha in [-pi, pi]
-    const double x = (alpha_rad + M_PI) * inv_step_;
+  static constexpr double kInvStep = (kSize - 1) / (2 * M_PI);
+  static double angle(int i) { return -M_PI + i / kInvStep; }  // the i-th node
+  // Interval and fraction of alpha in [-pi, pi] (clamped to the table).
+  struct Node { int i; double f; };
+  static Node locate(double alpha_rad) {
+    const double x = (alpha_rad + M_PI) * kInvStep;
     int i = static_cast<int>(x);
     i = i < 0 ? 0 : (i > kSize - 2 ? kSize - 2 : i);
-    return v_[i] + (x - i) * (v_[i + 1] - v_[i]);
+    return {i, x - i};
+  }
+
+  template <class F>
+  explicit AngleTable(F f) {
+    for (int i = 0; i < kSize; ++i) v_[i] = f(angle(i));
+  }
+  double operator()(double alpha_rad) const {
+    const Node n = locate(alpha_rad);
+    return v_[n.i] + n.f * (v_[n.i + 1] - v_[n.i]);
   }
 
  private:
-  double inv_step_;
   std::array<double, kSize> v_;
 };
 
 class AirfoilPolarTable {
  public:
-  static constexpr int kSize = AngleTable::kSize;
   explicit AirfoilPolarTable(const AirfoilPolarParams& p);
-  // alpha in [-pi, pi]; linear interpolation.
+  // alpha in [-pi, pi]; linear interpolation on AngleTable's nodes.
   LiftDrag operator()(double alpha_rad) const {
-    const double x = (alpha_rad + M_PI) * inv_step_;
-    int i = static_cast<int>(x);
-    i = i < 0 ? 0 : (i > kSize - 2 ? kSize - 2 : i);
-    const double f = x - i;
-    return {cl_[i] + f * (cl_[i + 1] - cl_[i]), cd_[i] + f * (cd_[i + 1] - cd_[i])};
+    const AngleTable::Node n = AngleTable::locate(alpha_rad);
+    return {cl_[n.i] + n.f * (cl_[n.i + 1] - cl_[n.i]), cd_[n.i] + n.f * (cd_[n.i + 1] - cd_[n.i])};
   }
 
  private:
-  double inv_step_;
-  std::array<double, kSize> cl_, cd_;
+  std::array<double, AngleTable::kSize> cl_, cd_;
 };
 
 }  // namespace hongsim
