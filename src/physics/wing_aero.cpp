@@ -26,7 +26,7 @@ std::string prefix(AeroSurface s) { return std::string("wing_aero.") + kSurfaceN
 
 // Polar of a finite surface: lifting-line lift slope and induced drag folded into the
 // section polar's linear and quadratic terms.
-AirfoilPolarParams finite_span_polar(const mjModel* m, AeroSurface s, double* lift_slope) {
+AirfoilPolarParams finite_span_polar(const mjModel* m, AeroSurface s) {
   const std::string p = prefix(s);
   AirfoilPolarParams pp = AirfoilPolarParams::from_model(m, p.c_str());
   pp.viterna = param(m, p + ".post_stall") == 1;
@@ -36,13 +36,7 @@ AirfoilPolarParams finite_span_polar(const mjModel* m, AeroSurface s, double* li
   pp.cl0 *= a3 / pp.cl_alpha;
   pp.cl_alpha = a3;
   pp.cd2 += a3 * a3 / (M_PI * e * ar);
-  *lift_slope = a3;
   return pp;
-}
-
-AirfoilPolarParams wing_section_polar(const mjModel* m) {
-  double slope = 0;
-  return finite_span_polar(m, AeroSurface::kWing, &slope);
 }
 
 // Explicit geometry must agree with the MJCF geom that draws the surface (when present).
@@ -111,16 +105,15 @@ WingAero::WingAero(const mjModel* m, StateLayout& layout, const BladeElementRoto
       rho_(param(m, "air.density")),
       flap_carryover_(param(m, "wing_aero.flap_carryover")),
       flap_section_load_(param(m, "wing_aero.flap_section_load") != 0),
-      flap_share_(wing_section_polar(m), param(m, "wing_aero.wing.chord") /
+      flap_share_(finite_span_polar(m, AeroSurface::kWing), param(m, "wing_aero.wing.chord") /
                                              (param(m, "wing_aero.wing.chord") + param(m, "wing_aero.elevon.chord"))),
       on_(effect_enabled(m, "wing_aero")),
       ground_effect_on_(effect_enabled(m, "elevon_ground_effect")),
       ground_k_(param(m, "elevon_ground_effect.k")),
       ground_h0_(param(m, "elevon_ground_effect.h0")) {
   for (AeroSurface s : {AeroSurface::kWing, AeroSurface::kCanard, AeroSurface::kElevon}) {
-    double slope = 0;
-    const AirfoilPolarParams pp = finite_span_polar(m, s, &slope);
-    surfaces_.push_back({AirfoilPolarTable(pp), CentreOfPressureTable(pp), slope});
+    const AirfoilPolarParams pp = finite_span_polar(m, s);
+    surfaces_.push_back({AirfoilPolarTable(pp), CentreOfPressureTable(pp), pp.cl_alpha});
   }
   auto add_surface = [&](AeroSurface s, int body, int elevon, double x, double y0, double z_qc) {
     const std::string p = prefix(s);
