@@ -11,6 +11,7 @@
 #include "physics/elevon_ground_effect.h"
 #include "physics/fast_atan2.h"
 #include "physics/rotor_geometry.h"
+#include "physics/rotor_slipstreams.h"
 #include "physics/servo_effect.h"
 #include "sim/model.h"
 #include "sim/params.h"
@@ -151,8 +152,8 @@ WingAero::WingAero(const mjModel* m, StateLayout& layout, const BladeElementRoto
   // Elevons: on their own bodies (hinge line at the body origin, chord along body +z).
   const double e_span = param(m, "wing_aero.elevon.span"), e_chord = param(m, "wing_aero.elevon.chord");
   const std::vector<RotorRef> rotor_refs = rotors ? rotors->rotors() : std::vector<RotorRef>{};
-  if (rotor_refs.size() > static_cast<std::size_t>(kMaxRotors))
-    throw std::runtime_error("wing_aero: at most " + std::to_string(kMaxRotors) + " rotors");
+  if (rotor_refs.size() > static_cast<std::size_t>(RotorSlipstreams::kMaxRotors))
+    throw std::runtime_error("wing_aero: at most " + std::to_string(RotorSlipstreams::kMaxRotors) + " rotors");
   for (const ElevonRef& ref : find_elevons(m)) {
     const std::string name = "elevon" + std::to_string(ref.index);
     const int body = require_id(m, mjOBJ_BODY, name);
@@ -237,23 +238,8 @@ void WingAero::step(const mjModel* m, mjData* d, const StepContext& ctx) const {
   const double wing_normal_W[3] = {R_WA[0], R_WA[3], R_WA[6]};
 
   // 1. The rotors' slipstreams this step.
-  std::array<SlipstreamTube, kMaxRotors> tubes;
-  int n_tubes = 0;
-  if (rotors_ && propwash_.enabled) {
-    for (const RotorRef& r : rotors_->rotors()) {
-      const double* tel = rotors_->telemetry(d, n_tubes);
-      double R_WR[9], p_WR[3], v_W[3], w_W[3], wind_W[3], u_W[3];
-      rotor_frame_W(d, r, R_WR, p_WR);
-      const double n_W[3] = {R_WR[2], R_WR[5], R_WR[8]};
-      body_point_velocity_W(m, d, r.parent_body, p_WR, v_W, w_W);
-      ctx.wind->velocity_W(p_WR, t, wind_W);
-      mju_sub3(u_W, wind_W, v_W);
-      tubes[n_tubes] = make_slipstream_tube(propwash_, p_WR, n_W, rotors_->radius(),
-                                            tel[RotorAeroTelemetry::kInflowV0], u_W, wing_normal_W, r.spin_sign,
-                                            tel[RotorAeroTelemetry::kShaftTorque], rho_);
-      ++n_tubes;
-    }
-  }
+  const RotorSlipstreams slip_tubes =
+      current_slipstreams(m, d, rotors_, propwash_, *ctx.wind, wing_normal_W, rho_);
 
   // 2. Elevon deflections and ground factors: one ray per elevon strip, from its trailing
   // edge along the slipstream of its rotor (world down without one).
@@ -269,8 +255,8 @@ void WingAero::step(const mjModel* m, mjData* d, const StepContext& ctx) const {
     const double* R = d->xmat + 9 * e.body;
     const double* p = d->xpos + 3 * e.body;
     double dir[3] = {0, 0, -1};
-    if (e.rotor >= 0 && e.rotor < n_tubes)
-      for (int i = 0; i < 3; ++i) dir[i] = -tubes[e.rotor].axis_W[i];
+    if (e.rotor >= 0 && e.rotor < slip_tubes.count)
+      for (int i = 0; i < 3; ++i) dir[i] = -slip_tubes.tubes[e.rotor].axis_W[i];
     // The hinge lies one chord up the elevon's -z from the trailing edge: its distance along
     // the ray is the trailing edge's + chord (z_e . dir), exact for a surface normal to the
     // slipstream; the same for every strip of the elevon.
@@ -330,19 +316,9 @@ void WingAero::step(const mjModel* m, mjData* d, const StepContext& ctx) const {
                            wind_W[1] - v_com[1] - (w_W[2] * r_c[0] - w_W[0] * r_c[2]),
                            wind_W[2] - v_com[2] - (w_W[0] * r_c[1] - w_W[1] * r_c[0])};
 
-    // Slipstream (the tubes rarely overlap; where they do, their increments add).
-    double frac = 0.0, dv_W[3] = {0, 0, 0};
-    for (int i = 0; i < n_tubes; ++i) {
-      const SlipstreamSample s = sample_slipstream(propwash_, tubes[i], p_W, e_W, st.width_m, st.elevon < 0);
-      if (s.fraction <= 0) continue;
-      frac += s.fraction;
-      for (int k = 0; k < 3; ++k) dv_W[k] += s.fraction * s.dv_W[k];
-    }
-    if (frac > 0) {
-      const double inv = 1.0 / frac;
-      for (int k = 0; k < 3; ++k) dv_W[k] *= inv;
-      frac = std::min(frac, 1.0);
-    }
+    const SlipstreamSample slip_here = slip_tubes.sample(propwash_, p_W, e_W, st.width_m, st.elevon < 0);
+    const double frac = slip_here.fraction;
+    double dv_W[3] = {slip_here.dv_W[0], slip_here.dv_W[1], slip_here.dv_W[2]};
     double shift_in = 0.0, shift_out = 0.0;
     if (st.elevon >= 0) {
       const double g = std::sqrt(strip_ground[&st - strips_.data() - elevon_strip0_]);  // q_slip ∝ k

@@ -122,7 +122,6 @@ class WingAero final : public Effect {
     double chord_m;
     int first_strip, n_strips;    // its strips in strips_ (contiguous, after all others)
   };
-  static constexpr int kMaxRotors = 4;
   static constexpr int kMaxElevons = 8;
   static constexpr int kMaxElevonStrips = 64;
 
