@@ -145,6 +145,36 @@
          them as well: an open question). Wing and canard strips, immersed part. -->
     <numeric name="propwash.jet_lift_factor" data="0.5"/>
 
+    <!-- ================= body_aero: the pod and the landing gear ================= -->
+    <!-- Cross-flow principle (src/physics/body_aero.h; Allen & Perkins 1951, NACA TR 1048;
+         Jorgensen 1977, NASA TR R-474). Until session 6 these bodies had no aerodynamics. -->
+    <numeric name="body_aero.enabled" data="1"/>
+    <!-- As wing_aero: every 10th physics step, the wrench held between. -->
+    <numeric name="body_aero.update_hz" data="1000"/>
+    <numeric name="body_aero.segment_length" data="0.05"/>
+    <!-- Pod: the LiDAR box in the nose, then the fuselage box, along body z (nose at z -0.271).
+         Its free length ends at the main wing's leading edge (z 0.01): from there the wing's
+         strips, which run through the pod's 7 cm, carry the section (wing-body carry-over). -->
+    <text name="body_aero.pod.geoms" data="lidar fuselage"/>
+    <numeric name="body_aero.pod.length" data="0.281"/>
+    <!-- eta C_dc: rounded-rectangle section (3-D printed, corner radius ~0.1 of the width),
+         subcritical (cross flow 4 m/s x 7 cm: Re 2e4): C_dc ~1.5 between the sharp square's 2.0
+         and the r/b 0.17 section's 1.2 (Hoerner, Fluid-Dynamic Drag, ch. 3); finite length
+         eta 0.63 (Allen & Perkins: L/d 4-8, one free end). -->
+    <numeric name="body_aero.pod.cd_crossflow" data="0.95"/>
+    <!-- Added mass of a square section in cross flow, 1.51 rho pi a^2 (a = half width across
+         the flow; Patton 1965, as tabulated in DNV-RP-C205 Table A-1). -->
+    <numeric name="body_aero.pod.added_mass" data="1.51"/>
+    <!-- The LiDAR's flat front face, sharp edged, followed by the pod: forebody drag 0.8 of its
+         area (Hoerner, flat-faced cylinders). -->
+    <numeric name="body_aero.pod.cd_nose" data="0.8"/>
+    <!-- Gear: four 10 mm carbon struts (Re 6e3 at 9 m/s: circular cylinder C_d 1.2, times eta
+         ~0.85 for L/d 18 with one end at the wing: 1.0) and four 24 mm rubber feet (sphere,
+         subcritical, 0.47). -->
+    <text name="body_aero.gear.geoms" data="gear1_strut gear2_strut gear3_strut gear4_strut gear1 gear2 gear3 gear4"/>
+    <numeric name="body_aero.gear.cd_crossflow" data="1.0"/>
+    <numeric name="body_aero.gear.cd_sphere" data="0.47"/>
+
     <!-- ================= elevon_ground_effect ================= -->
     <!-- k(h) = 1 - k + k <min(1, h/h0)^2>, < > = the average over the elevon chord (trailing edge
          to hinge), h = height above the floor/pedestal along the slipstream in prop diameters,

@@ -12,11 +12,11 @@ comparisons:
      reference: takeoff_att_cea_ground.yaml, reference_over_cea_min: 2.5,
      why: "SEA takes off from the floor, where the ground pitch disturbance (1 % T D) acts at lift-off, and
        CEA here from the pedestal, where it has decayed (h/D ~ 0.9) and only the 2 mm centre-of-mass offset
-       remains. Both maxima fall at lift-off: SEA rejects the larger disturbance to 0.59 deg (CEA on the
-       ground: 8.54), but not below the undisturbed pedestal case's 0.34; without the ground pitch
+       remains. Both maxima fall at lift-off: SEA rejects the larger disturbance to 0.61 deg (CEA on the
+       ground: 8.73), but not below the undisturbed pedestal case's 0.36; without the ground pitch
        disturbance they are 0.27 and 0.32, the centre-of-mass offset alone. The paper's pedestal CEA has 2.1
        deg, 6x ours: whatever else disturbed it there is not modelled. The ratios the issue asks for hold:
-       CEA ground 25x pedestal, 14x SEA (docs/flight.md, take-off)."}
+       CEA ground 24x pedestal, 14x SEA (docs/flight.md, take-off)."}
   - {id: takeoff_pos.x_err_max_m, metric: x_err_max_m, sea: takeoff_pos_sea.yaml, cea: takeoff_pos_cea.yaml,
      paper_sea: 0.04, paper_cea: 0.79, better: sea_lower, sea_over_cea_max: 0.15}
   - {id: takeoff_pos.pitch_err_max_deg, metric: pitch_err_max_deg, sea: takeoff_pos_sea.yaml, cea: takeoff_pos_cea.yaml,
@@ -29,11 +29,11 @@ comparisons:
      paper_sea: 19.5, paper_cea: 27.1, better: sea_lower, required_direction: true,
      why: "Depends on whose velocity the heading follows (docs/flight.md, figure of eight). With the vehicle's
        own (HS_YAW_VEL_SRC 1, bundled) the setpoint carries CEA's larger tracking errors and CEA's elevons,
-       also carrying pitch, sit on their stop 9 % of the time (SEA's never): SEA 9.1 vs CEA 15.9 deg. With
+       also carrying pitch, sit on their stop 9 % of the time (SEA's never): SEA 9.1 vs CEA 16.0 deg. With
        the trajectory's smooth heading neither saturates and both are equal (5.5 vs 5.0 deg)."}
   - {id: figure8.yaw_err_max_deg, metric: yaw_err_max_deg, sea: figure8_sea.yaml, cea: figure8_cea.yaml,
      paper_sea: 87.9, paper_cea: 119.3, better: sea_lower, required_direction: true,
-     why: "As for the median: SEA 64.7 vs CEA 97.6 deg with the vehicle's own heading (the paper's scale),
+     why: "As for the median: SEA 64.3 vs CEA 98.9 deg with the vehicle's own heading (the paper's scale),
        23.6 vs 23.4 with the trajectory's, where no elevon saturates."}
   - {id: wind_hover.x_err_median_cm, metric: x_err_median_cm, sea: wind_hover_sea.yaml, cea: wind_hover_cea.yaml,
      paper_sea: 1.77, paper_cea: 3.83, better: sea_lower}
@@ -56,7 +56,7 @@ comparisons:
      paper_sea: 8.4, paper_cea: 22.1, better: sea_lower, required_direction: true}
   - {id: transition.pitch_min_deg, metric: pitch_min_deg, sea: transition_sea.yaml, paper_sea: -65.0,
      sea_min: -67.0, sea_max: -63.0,
-     why: "Pitch reaches -65 deg at 9.0 m/s and runs on at the ramp's 30 deg/s, 2.3 deg past the target by the
+     why: "Pitch reaches -65 deg at 8.8 m/s and runs on at the ramp's 30 deg/s, 2.4 deg past the target by the
        paper's final 9.6 m/s, where the flight ends (stop_at_speed). The airframe's nose-down moment at -65
        deg grows with the dynamic pressure (0.63 N m at 7 m/s, 0.83 N m at 9.6 m/s, held aircraft,
        docs/flight.md), and the cyclic cannot grow with it: holding altitude at -65 deg takes the collective
@@ -78,7 +78,8 @@ comparisons:
        (scripts/sensitivity.py, pitch_min): wing stall 12 / 14 / 16 / 18 deg -66.5 / -67.3 / -68.3 / -69.2;
        plate normal force cd90 1.0 / 1.2 / 1.5 -66.4 / -67.3 / -68.3; slipstream jet_lift_factor 0.3 / 0.5 /
        0.7 -64.6 (9.6 m/s reached before -65 deg) / -67.3 / -70.1. The bundled values were set before the
-       transition was flown and are kept."}
+       transition was flown and are kept. The pod and gear aerodynamics (body_aero, session 6) add +0.04 N m
+       nose-up at 9.6 m/s but also 0.4 N of drag: 9.6 m/s comes 20 ms later, 2.36 instead of 2.34 deg."}
   - {id: transition.speed_max_m_s, metric: speed_max_m_s, sea: transition_sea.yaml, paper_sea: 9.6, sea_min: 9.0,
      why: "The flight ends at the paper's final speed (stop_at_speed 9.6): reached."}
   - {id: transition.roll_err_max_deg, metric: roll_err_max_deg, sea: transition_sea.yaml, paper_sea: 5.3}

@@ -549,7 +549,8 @@ TEST(PhysicsWingAero, TurningEachEffectOffRemovesItsForce) {
   FanWind fans({calibrated_fan_jet({-1.0, 0, 1.88}, {1, 0, 0})});
   auto run = [&](const char* off) {
     ModelPtr m = hong_he();
-    set_param(m.get(), "ground_pitch_disturbance.enabled", {0});  // the other load on the airframe
+    // The other loads on the airframe.
+    for (const char* other : {"ground_pitch_disturbance.enabled", "body_aero.enabled"}) set_param(m.get(), other, {0});
     if (off) set_param(m.get(), off, {0});
     HeldAircraft a(p_air, std::move(m));
     a.sim().set_wind(&fans);

@@ -34,26 +34,27 @@ struct ShortRun {
   std::vector<Expected> expected;
 };
 
-// Measured 2026-12-13 (session 5: the figure of eight's heading follows the estimated velocity;
+// Measured 2026-12-13 (session 6: the pod and the gear get their aerodynamics, body_aero;
+// session 5: the figure of eight's heading follows the estimated velocity;
 // session 4: elevon_ground_effect follows the stagnation-flow law,
 // 6 % of the elevon moment left standing; session 3: the elevons carry the flap's share of the
 // section load; the transition ends at 9.6 m/s; SEA's position gains 2.2 / 5.0).
 // scripts/measure_regression.py re-measures this table.
 const std::vector<ShortRun> kRuns = {
-    {"takeoff_att_sea_ground", 4, {{"pitch_err_max_deg", 0.5906, 0.0068}}},
-    {"takeoff_att_cea_ground", 4, {{"pitch_err_max_deg", 8.5366, 0.1569}}},
-    {"takeoff_att_cea_pedestal", 4, {{"pitch_err_max_deg", 0.3417, 0.0097}}},
-    {"takeoff_pos_sea", 5, {{"x_err_max_m", 0.0088, 0.0020}, {"pitch_err_max_deg", 1.8776, 0.2314}}},
-    {"takeoff_pos_cea", 5, {{"x_err_max_m", 0.2795, 0.0296}, {"pitch_err_max_deg", 21.7389, 1.9097}}},
-    {"figure8_sea", 12, {{"pos_err_median_cm", 5.0588, 0.1088}, {"yaw_err_median_deg", 7.1057, 0.1943}, {"yaw_err_max_deg", 64.7482, 1.0275}}},
-    {"figure8_cea", 12, {{"pos_err_median_cm", 8.1612, 0.2992}, {"yaw_err_median_deg", 10.7726, 0.6423}, {"yaw_err_max_deg", 90.4340, 1.6376}}},
-    {"wind_hover_sea", 10, {{"x_err_median_cm", 10.9850, 0.0910}, {"pitch_err_max_deg", 2.3078, 0.3606}}},
-    {"wind_hover_cea", 10, {{"x_err_median_cm", 11.4698, 0.2129}, {"pitch_err_max_deg", 2.6250, 0.4196}}},
-    {"wind_step_x_sea", 18, {{"yaw_err_max_deg", 4.1596, 0.0675}, {"roll_err_max_deg", 3.4983, 0.1841}}},
-    {"wind_step_x_cea", 18, {{"yaw_err_max_deg", 114.9895, 3.1548}, {"roll_err_max_deg", 31.2559, 2.0107}}},
-    {"wind_step_y_sea", 18, {{"yaw_err_max_deg", 8.0087, 0.4035}}},
-    {"wind_step_y_cea", 18, {{"yaw_err_max_deg", 22.2951, 1.1137}}},
-    {"transition_sea", 7, {{"pitch_min_deg", -67.3356, 0.1186}, {"speed_max_m_s", 9.6419, 0.0169}}},
+    {"takeoff_att_sea_ground", 4, {{"pitch_err_max_deg", 0.6056, 0.0061}}},
+    {"takeoff_att_cea_ground", 4, {{"pitch_err_max_deg", 8.7260, 0.1217}}},
+    {"takeoff_att_cea_pedestal", 4, {{"pitch_err_max_deg", 0.3567, 0.0071}}},
+    {"takeoff_pos_sea", 5, {{"x_err_max_m", 0.0088, 0.0020}, {"pitch_err_max_deg", 1.8452, 0.2460}}},
+    {"takeoff_pos_cea", 5, {{"x_err_max_m", 0.3029, 0.0315}, {"pitch_err_max_deg", 23.3646, 1.9661}}},
+    {"figure8_sea", 12, {{"pos_err_median_cm", 4.9628, 0.1054}, {"yaw_err_median_deg", 7.1231, 0.2593}, {"yaw_err_max_deg", 64.2989, 0.8991}}},
+    {"figure8_cea", 12, {{"pos_err_median_cm", 8.2965, 0.4424}, {"yaw_err_median_deg", 10.5606, 0.3941}, {"yaw_err_max_deg", 90.6741, 1.2848}}},
+    {"wind_hover_sea", 10, {{"x_err_median_cm", 11.4146, 0.0626}, {"pitch_err_max_deg", 2.3488, 0.2740}}},
+    {"wind_hover_cea", 10, {{"x_err_median_cm", 12.6589, 0.2290}, {"pitch_err_max_deg", 2.4424, 0.3119}}},
+    {"wind_step_x_sea", 18, {{"yaw_err_max_deg", 4.0790, 0.1334}, {"roll_err_max_deg", 3.4132, 0.1206}}},
+    {"wind_step_x_cea", 18, {{"yaw_err_max_deg", 125.6256, 10.5102}, {"roll_err_max_deg", 35.8922, 1.1910}}},
+    {"wind_step_y_sea", 18, {{"yaw_err_max_deg", 8.0928, 0.3338}}},
+    {"wind_step_y_cea", 18, {{"yaw_err_max_deg", 21.7077, 1.5257}}},
+    {"transition_sea", 7, {{"pitch_min_deg", -67.3636, 0.0522}, {"speed_max_m_s", 9.6164, 0.0078}}},
 };
 
 // 4 standard deviations of the seed spread or 1 % of the value.

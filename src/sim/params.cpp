@@ -1,5 +1,6 @@
 #include "sim/params.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -110,6 +111,15 @@ std::vector<ParamSpec> build_catalog() {
       sw("elevon_ground_effect"),
       {"elevon_ground_effect.k", 1, 0, 1, false, "loss of elevon slipstream dynamic pressure at the wall"},
       {"elevon_ground_effect.h0", 1, 0.01, 5, false, "impingement-zone thickness above the surface, prop diameters"},
+      sw("body_aero"),
+      {"body_aero.update_hz", 1, 100, 100000, false, "Hz, evaluation rate (forces held between)"},
+      {"body_aero.segment_length", 1, 0.005, 1, false, "m, longest cross-flow segment"},
+      {"body_aero.pod.length", 1, 0.01, 3, false, "m, from the nose to where the wing takes the pod over"},
+      {"body_aero.pod.cd_crossflow", 1, 0, 3, false, "eta C_dc, viscous cross-flow drag per projected width"},
+      {"body_aero.pod.added_mass", 1, 0, 3, false, "2-D added mass of a section / (rho pi a^2), a = half width"},
+      {"body_aero.pod.cd_nose", 1, 0, 2, false, "axial drag of the nose face per its area"},
+      {"body_aero.gear.cd_crossflow", 1, 0, 3, false, "eta C_dc of the struts (capsules, cylinders)"},
+      {"body_aero.gear.cd_sphere", 1, 0, 2, false, "drag of the feet (spheres) per frontal area"},
       sw("com_offset"),
       {"com_offset.offset_B_m", 3, -0.05, 0.05, false, "m, airframe centre of mass shift in the body frame"},
       sw("ground_pitch_disturbance"),
@@ -130,6 +140,14 @@ std::vector<ParamSpec> build_catalog() {
 std::string_view effect_of(std::string_view name) {
   return name.substr(0, name.find('.'));
 }
+
+// <custom><text> parameters: lists of geom names.
+const std::vector<std::string>& text_catalog() {
+  static const std::vector<std::string> texts = {"body_aero.pod.geoms", "body_aero.gear.geoms"};
+  return texts;
+}
+
+int text_id(const mjModel* m, std::string_view name) { return mj_name2id(m, mjOBJ_TEXT, std::string(name).c_str()); }
 
 int numeric_id(const mjModel* m, std::string_view name) {
   return mj_name2id(m, mjOBJ_NUMERIC, std::string(name).c_str());
@@ -185,18 +203,37 @@ void validate_params(const mjModel* m) {
     check_values(*spec, m->numeric_data + m->numeric_adr[i], m->numeric_size[i]);
     effects_present.insert(std::string(effect_of(name)));
   }
+  for (int i = 0; i < m->ntext; ++i) {
+    const std::string name = m->names + m->name_textadr[i];
+    const auto& known = text_catalog();
+    if (std::find(known.begin(), known.end(), name) == known.end())
+      throw std::runtime_error("unknown <custom> text '" + name + "'");
+    effects_present.insert(std::string(effect_of(name)));
+  }
   // An effect present in the model must be complete: no silent defaults.
   for (const auto& spec : param_catalog()) {
     if (effects_present.count(effect_of(spec.name)) && numeric_id(m, spec.name) < 0)
       throw std::runtime_error("missing <custom> parameter '" + spec.name + "' (" + spec.doc +
                                ")");
   }
+  for (const auto& name : text_catalog())
+    if (effects_present.count(effect_of(name)) && text_id(m, name) < 0)
+      throw std::runtime_error("missing <custom> text '" + name + "' (geom names)");
   if (has_param(m, "battery.ocv_soc") &&
       param_vector(m, "battery.ocv_soc").size() != param_vector(m, "battery.ocv_cell_v").size())
     throw std::runtime_error("battery.ocv_soc and battery.ocv_cell_v differ in length");
 }
 
 bool has_param(const mjModel* m, std::string_view name) { return numeric_id(m, name) >= 0; }
+
+std::vector<std::string> param_words(const mjModel* m, std::string_view name) {
+  const int id = text_id(m, name);
+  if (id < 0) throw std::runtime_error("model has no <custom> text '" + std::string(name) + "'");
+  std::istringstream is(std::string(m->text_data + m->text_adr[id], m->text_size[id] - 1));
+  std::vector<std::string> words;
+  for (std::string w; is >> w;) words.push_back(w);
+  return words;
+}
 
 bool has_effect_params(const mjModel* m, std::string_view effect) {
   for (int i = 0; i < m->nnumeric; ++i)

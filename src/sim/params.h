@@ -30,6 +30,8 @@ void validate_params(const mjModel* m);
 bool has_param(const mjModel* m, std::string_view name);
 double param(const mjModel* m, std::string_view name);  // scalar; throws if missing
 std::vector<double> param_vector(const mjModel* m, std::string_view name);
+// A <custom><text> parameter split at whitespace (geom-name lists); throws if missing.
+std::vector<std::string> param_words(const mjModel* m, std::string_view name);
 bool effect_enabled(const mjModel* m, std::string_view effect);  // "<effect>.enabled" != 0
 // True if the model carries any parameter of `effect`.
 bool has_effect_params(const mjModel* m, std::string_view effect);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "physics/blade_element_rotor.h"
+#include "physics/body_aero.h"
 #include "physics/com_offset.h"
 #include "physics/ground_pitch_disturbance.h"
 #include "physics/powertrain.h"
@@ -41,6 +42,8 @@ Simulation::Simulation(ModelPtr model, std::string name)
   // Airframe aerodynamics (after the rotors: they read this step's rotor inflow and thrust).
   if (has_effect_params(m, "wing_aero"))
     effects_.push_back(std::make_unique<WingAero>(m, layout_, rotor_aero_));
+  if (has_effect_params(m, "body_aero"))
+    effects_.push_back(std::make_unique<BodyAero>(m, layout_, rotor_aero_));
   if (has_effect_params(m, "ground_pitch_disturbance"))
     effects_.push_back(std::make_unique<GroundPitchDisturbance>(m, layout_, rotor_aero_));
   layout_.check_fits(m);

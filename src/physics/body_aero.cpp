@@ -1,0 +1,287 @@
+#include "physics/body_aero.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "physics/rotor_geometry.h"
+#include "physics/rotor_slipstreams.h"
+#include "sim/model.h"
+#include "sim/params.h"
+
+namespace hongsim {
+namespace {
+
+double dot3(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// Columns of a geom's rotation in its body frame: its axes.
+void geom_axes_B(const mjModel* m, int g, double axes[3][3]) {
+  double R[9];
+  mju_quat2Mat(R, m->geom_quat + 4 * g);
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 3; ++i) axes[k][i] = R[3 * i + k];
+}
+
+void rotate(const double R[9], const double v[3], double out[3]) { mju_rotVecMat(out, v, R); }
+
+// Width of the section seen by a cross flow along unit e (e perpendicular to the axis).
+double projected_width(const CrossFlowSegment& s, const double e1[3], const double e2[3], const double e[3]) {
+  if (s.round) return 2 * s.half_width[0];
+  return 2 * (s.half_width[0] * std::fabs(dot3(e, e2)) + s.half_width[1] * std::fabs(dot3(e, e1)));
+}
+
+// Cut [s0, s1] along `axis` through `centre` into segments no longer than `max_len`.
+void add_segments(std::vector<CrossFlowSegment>& out, const CrossFlowSegment& proto, const double centre[3],
+                  double s_centre, double s0, double s1, double max_len) {
+  const int n = std::max(1, static_cast<int>(std::ceil((s1 - s0) / max_len - 1e-9)));
+  const double len = (s1 - s0) / n;
+  for (int k = 0; k < n; ++k) {
+    CrossFlowSegment s = proto;
+    const double sm = s0 + (k + 0.5) * len - s_centre;
+    for (int i = 0; i < 3; ++i) s.p_B[i] = centre[i] + sm * s.axis_B[i];
+    s.length_m = len;
+    if (k > 0) {  // the section's growth and the nose face belong to its first segment
+      s.added_area_growth[0] = s.added_area_growth[1] = 0;
+      s.nose_area = 0;
+    }
+    out.push_back(s);
+  }
+}
+
+int airframe_geom(const mjModel* m, const std::string& name, int airframe_body, const char* list) {
+  const int g = require_id(m, mjOBJ_GEOM, name);
+  if (m->geom_bodyid[g] != airframe_body)
+    throw std::runtime_error(std::string("body_aero: geom '") + name + "' in " + list +
+                             " must belong to body 'airframe'");
+  return g;
+}
+
+}  // namespace
+
+BodyAero::BodyAero(const mjModel* m, StateLayout& layout, const BladeElementRotor* rotors)
+    : propwash_(PropwashParams::from_model(m)),
+      rotors_(rotors),
+      airframe_body_(require_id(m, mjOBJ_BODY, "airframe")),
+      rho_(param(m, "air.density")),
+      on_(effect_enabled(m, "body_aero")) {
+  const double max_len = param(m, "body_aero.segment_length");
+
+  // The pod: boxes in a row along a common axis, nose first.
+  const std::vector<std::string> pod = param_words(m, "body_aero.pod.geoms");
+  if (!pod.empty()) {
+    std::vector<int> geoms;
+    for (const std::string& name : pod) {
+      const int g = airframe_geom(m, name, airframe_body_, "body_aero.pod.geoms");
+      if (m->geom_type[g] != mjGEOM_BOX)
+        throw std::runtime_error("body_aero: pod geom '" + name + "' must be a box");
+      geoms.push_back(g);
+    }
+    double axes[3][3];
+    geom_axes_B(m, geoms[0], axes);
+    const double* size0 = m->geom_size + 3 * geoms[0];
+    const int k_axis = static_cast<int>(std::max_element(size0, size0 + 3) - size0);
+    double axis[3] = {axes[k_axis][0], axes[k_axis][1], axes[k_axis][2]};
+    // Oriented nose -> tail: from the first geom towards the last (or the body origin).
+    const double* c_first = m->geom_pos + 3 * geoms.front();
+    const double* c_last = m->geom_pos + 3 * geoms.back();
+    double toward[3];
+    for (int i = 0; i < 3; ++i) toward[i] = (geoms.size() > 1 ? c_last[i] : 0.0) - c_first[i];
+    if (dot3(toward, axis) < 0)
+      for (double& a : axis) a = -a;
+    const double length = param(m, "body_aero.pod.length");
+    const double added_mass = param(m, "body_aero.pod.added_mass");
+    double s_nose = 1e9;
+    for (int g : geoms) {
+      double ax[3][3];
+      geom_axes_B(m, g, ax);
+      double half = 0;
+      for (int k = 0; k < 3; ++k) {
+        const double c = std::fabs(dot3(ax[k], axis));
+        if (c > 1 - 1e-6) half = m->geom_size[3 * g + k];
+        else if (c > 1e-6)
+          throw std::runtime_error("body_aero: pod geom '" + std::string(m->names + m->name_geomadr[g]) +
+                                   "' is not aligned with the pod's axis");
+      }
+      s_nose = std::min(s_nose, dot3(m->geom_pos + 3 * g, axis) - half);
+    }
+    const double s_end = s_nose + length;
+    double prev_area[2] = {0, 0};
+    bool first = true;
+    for (int g : geoms) {
+      double ax[3][3];
+      geom_axes_B(m, g, ax);
+      CrossFlowSegment proto{};
+      for (int i = 0; i < 3; ++i) proto.axis_B[i] = axis[i];
+      // Section axes: the geom's two others, (e1, e2, axis) right-handed.
+      int k1 = -1;
+      double half_axial = 0;
+      for (int k = 0; k < 3; ++k) {
+        if (std::fabs(dot3(ax[k], axis)) > 1 - 1e-6) half_axial = m->geom_size[3 * g + k];
+        else if (k1 < 0) k1 = k;
+      }
+      for (int i = 0; i < 3; ++i) proto.e1_B[i] = ax[k1][i];
+      mju_cross(proto.e2_B, axis, proto.e1_B);
+      for (int k = 0; k < 3; ++k)
+        if (std::fabs(dot3(ax[k], proto.e2_B)) > 1 - 1e-6) proto.half_width[1] = m->geom_size[3 * g + k];
+      proto.half_width[0] = m->geom_size[3 * g + k1];
+      proto.cd_crossflow = param(m, "body_aero.pod.cd_crossflow");
+      // Cross flow along e1 meets the half width along e2, and vice versa.
+      const double area[2] = {added_mass * M_PI * proto.half_width[1] * proto.half_width[1],
+                              added_mass * M_PI * proto.half_width[0] * proto.half_width[0]};
+      const double* c = m->geom_pos + 3 * g;
+      const double s_c = dot3(c, axis);
+      const double s0 = s_c - half_axial, s1 = std::min(s_c + half_axial, s_end);
+      if (s1 <= s0) continue;
+      for (int i = 0; i < 2; ++i) {
+        proto.added_area_growth[i] = area[i] - prev_area[i];
+        prev_area[i] = area[i];
+      }
+      if (first) {
+        proto.nose_area = 4 * proto.half_width[0] * proto.half_width[1];
+        proto.cd_nose = param(m, "body_aero.pod.cd_nose");
+        first = false;
+      }
+      add_segments(segments_, proto, c, s_c, s0, s1, max_len);
+    }
+  }
+
+  // The landing gear: round struts and spherical feet.
+  for (const std::string& name : param_words(m, "body_aero.gear.geoms")) {
+    const int g = airframe_geom(m, name, airframe_body_, "body_aero.gear.geoms");
+    double ax[3][3];
+    geom_axes_B(m, g, ax);
+    CrossFlowSegment proto{};
+    const double* c = m->geom_pos + 3 * g;
+    const double* size = m->geom_size + 3 * g;
+    proto.round = true;
+    proto.half_width[0] = proto.half_width[1] = size[0];
+    if (m->geom_type[g] == mjGEOM_SPHERE) {
+      proto.sphere = true;
+      proto.cd_sphere = param(m, "body_aero.gear.cd_sphere");
+      for (int i = 0; i < 3; ++i) proto.p_B[i] = c[i];
+      segments_.push_back(proto);
+    } else if (m->geom_type[g] == mjGEOM_CAPSULE || m->geom_type[g] == mjGEOM_CYLINDER) {
+      for (int i = 0; i < 3; ++i) {
+        proto.axis_B[i] = ax[2][i];
+        proto.e1_B[i] = ax[0][i];
+        proto.e2_B[i] = ax[1][i];
+      }
+      proto.cd_crossflow = param(m, "body_aero.gear.cd_crossflow");
+      add_segments(segments_, proto, c, 0.0, -size[1], size[1], max_len);
+    } else {
+      throw std::runtime_error("body_aero: gear geom '" + name + "' must be a capsule, cylinder or sphere");
+    }
+  }
+
+  telemetry_offset_ = layout.reserve("body_aero.telemetry", BodyAeroTelemetry::kSize);
+  interval_ = std::max(1, static_cast<int>(std::lround(1.0 / (param(m, "body_aero.update_hz") * m->opt.timestep))));
+  hold_offset_ = layout.reserve("body_aero.hold", 1 + 6);
+}
+
+void BodyAero::reset(const mjModel*, mjData* d) const {
+  std::fill(d->userdata + hold_offset_, d->userdata + hold_offset_ + 7, 0.0);
+  std::fill(d->userdata + telemetry_offset_, d->userdata + telemetry_offset_ + BodyAeroTelemetry::kSize, 0.0);
+}
+
+void BodyAero::segment_force(const CrossFlowSegment& s, const double R[9], const double u[3], double f[3],
+                             double f_start[3]) const {
+  f[0] = f[1] = f[2] = 0.0;
+  f_start[0] = f_start[1] = f_start[2] = 0.0;
+  if (s.sphere) {
+    const double k = 0.5 * rho_ * s.cd_sphere * M_PI * s.half_width[0] * s.half_width[0] * mju_norm3(u);
+    for (int i = 0; i < 3; ++i) f[i] = k * u[i];
+    return;
+  }
+  double a[3], e1[3], e2[3];
+  rotate(R, s.axis_B, a);
+  rotate(R, s.e1_B, e1);
+  rotate(R, s.e2_B, e2);
+  const double ua = dot3(u, a);
+  const double un[3] = {u[0] - ua * a[0], u[1] - ua * a[1], u[2] - ua * a[2]};
+  const double un_norm = mju_norm3(un);
+  if (un_norm > 1e-12) {
+    const double e[3] = {un[0] / un_norm, un[1] / un_norm, un[2] / un_norm};
+    const double k = 0.5 * rho_ * s.cd_crossflow * projected_width(s, e1, e2, e) * s.length_m * un_norm;
+    for (int i = 0; i < 3; ++i) f[i] += k * un[i];
+  }
+  if (ua > 0) {  // air arriving at the nose
+    const double c = std::cos(0.5 * std::atan2(un_norm, ua));
+    const double g1 = rho_ * ua * c * s.added_area_growth[0] * dot3(un, e1);
+    const double g2 = rho_ * ua * c * s.added_area_growth[1] * dot3(un, e2);
+    const double axial = 0.5 * rho_ * s.cd_nose * s.nose_area * ua * ua;
+    for (int i = 0; i < 3; ++i) f_start[i] = g1 * e1[i] + g2 * e2[i] + axial * a[i];
+  }
+}
+
+void BodyAero::step(const mjModel* m, mjData* d, const StepContext& ctx) const {
+  if (!on_) return;
+  double* hold = d->userdata + hold_offset_;
+  double* xfrc = d->xfrc_applied + 6 * airframe_body_;
+  const bool evaluate = hold[0] == 0.0;
+  hold[0] = evaluate && interval_ > 1 ? interval_ - 1 : std::max(hold[0] - 1.0, 0.0);
+  if (!evaluate) {
+    for (int i = 0; i < 6; ++i) xfrc[i] += hold[1 + i];
+    return;
+  }
+  const double* R = d->xmat + 9 * airframe_body_;
+  const double* p_A = d->xpos + 3 * airframe_body_;
+  const double wing_normal_W[3] = {R[0], R[3], R[6]};
+  const double span_W[3] = {R[1], R[4], R[7]};
+  const RotorSlipstreams slip = current_slipstreams(m, d, rotors_, propwash_, *ctx.wind, wing_normal_W, rho_);
+
+  double F[3] = {0, 0, 0}, M[3] = {0, 0, 0};  // about the world origin
+  for (const CrossFlowSegment& s : segments_) {
+    double p_W[3], v_W[3], w_W[3], wind_W[3];
+    rotate(R, s.p_B, p_W);
+    mju_addTo3(p_W, p_A);
+    body_point_velocity_W(m, d, airframe_body_, p_W, v_W, w_W);
+    ctx.wind->velocity_W(p_W, d->time, wind_W);
+    double u[3];
+    mju_sub3(u, wind_W, v_W);
+    // Immersed and free parts (exact for a piecewise uniform slipstream).
+    double a_W[3];
+    rotate(R, s.axis_B, a_W);
+    const double span_width =
+        s.round ? 2 * s.half_width[0]
+                : 2 * (s.half_width[0] * std::fabs(s.e1_B[1]) + s.half_width[1] * std::fabs(s.e2_B[1]));
+    const SlipstreamSample in = slip.sample(propwash_, p_W, span_W, span_width, true);
+    double f[3], f_start[3];
+    segment_force(s, R, u, f, f_start);
+    if (in.fraction > 0) {
+      double u_in[3], f_in[3], f_start_in[3];
+      mju_add3(u_in, u, in.dv_W);
+      segment_force(s, R, u_in, f_in, f_start_in);
+      for (int i = 0; i < 3; ++i) {
+        f[i] = in.fraction * f_in[i] + (1 - in.fraction) * f[i];
+        f_start[i] = in.fraction * f_start_in[i] + (1 - in.fraction) * f_start[i];
+      }
+    }
+    // The section's growth acts where it changes: the segment's start.
+    double p_start[3], mom[3];
+    for (int i = 0; i < 3; ++i) p_start[i] = p_W[i] - 0.5 * s.length_m * a_W[i];
+    mju_cross(mom, p_W, f);
+    mju_addTo3(M, mom);
+    mju_cross(mom, p_start, f_start);
+    mju_addTo3(M, mom);
+    mju_addTo3(F, f);
+    mju_addTo3(F, f_start);
+  }
+  // xfrc_applied acts at the body's centre of mass.
+  double arm[3];
+  mju_cross(arm, d->xipos + 3 * airframe_body_, F);
+  for (int i = 0; i < 3; ++i) {
+    hold[1 + i] = F[i];
+    hold[4 + i] = M[i] - arm[i];
+    xfrc[i] += hold[1 + i];
+    xfrc[3 + i] += hold[4 + i];
+  }
+  double* tel = d->userdata + telemetry_offset_;
+  mju_cross(arm, p_A, F);
+  double M_A[3];
+  mju_sub3(M_A, M, arm);
+  mju_mulMatTVec(tel + BodyAeroTelemetry::kForce, R, F, 3, 3);
+  mju_mulMatTVec(tel + BodyAeroTelemetry::kMoment, R, M_A, 3, 3);
+}
+
+}  // namespace hongsim
