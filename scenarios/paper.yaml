@@ -84,3 +84,16 @@ comparisons:
      why: "The flight ends at the paper's final speed (stop_at_speed 9.6): reached."}
   - {id: transition.roll_err_max_deg, metric: roll_err_max_deg, sea: transition_sea.yaml, paper_sea: 5.3}
   - {id: transition.yaw_err_max_deg, metric: yaw_err_max_deg, sea: transition_sea.yaml, paper_sea: 3.8}
+  # Table I's hover and cruise currents: not experiments of the paper, checks of the model. Agreement
+  # within 15 %: Table I rounds to 1 A, and its battery's state of charge is not given.
+  - {id: cruise.hover_battery_a_mean, metric: hover_battery_a_mean, sea: cruise_sea.yaml, paper_sea: 12.0,
+     agree_within: 0.15}
+  - {id: cruise.battery_a_mean, metric: battery_a_mean, sea: cruise_sea.yaml, paper_sea: 9.0, agree_within: 0.15,
+     why: "Level flight at Table I's 9 m/s cruise speed takes 18.9 A here, 1.5x the hover current, where the
+       paper's aircraft needs 9 A, 0.75x its 12 A hover (which the model matches: 12.5 A). The position
+       loop finds the trim at pitch -42 deg (the wing 48 deg to the flow, post-stall), thrust 20.5 N of the
+       22 N weight: the estimated wing (0.31 m2 with canard and elevons, chord 0.22 m from photos, docs/airframe.md)
+       carries little at 9 m/s, and the cyclic holds its nose-down moment at A 0.09-0.1 of A_max 0.1. It is
+       the gap under the transition's: the real wing must be larger or lift more at high angle of attack
+       (level flight at 9 m/s on the wing alone needs C_L ~1.4 on this area)."}
+

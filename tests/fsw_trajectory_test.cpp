@@ -36,6 +36,32 @@ TEST(FswTrajectory, FigureEightDerivativesAndYawRateFeedForwardAreConsistent) {
   EXPECT_GT(turning, 20);  // the feed-forward matters: the heading turns at > 1 rad/s often
 }
 
+// The cruise: level, along the start heading, the speed rising smoothly to `speed` over
+// accel_time; velocity and acceleration are the derivatives of position.
+TEST(FswTrajectory, CruiseAcceleratesSmoothlyAlongTheHeading) {
+  TrajectorySpec spec;
+  spec.type = "cruise";
+  spec.start_s = 2.0;
+  spec.speed = 9.0;
+  spec.accel_s = 5.0;
+  const double yaw = 90 * M_PI / 180;  // east
+  const Trajectory tr(spec, "position", Eigen::Vector3d(1, 2, 5), yaw);
+  const double h = 1e-5;
+  for (double t = 0.0; t < 12.0; t += 0.093) {
+    const TrajectorySetpoint sp = tr.at(t), a = tr.at(t - h), b = tr.at(t + h);
+    EXPECT_LT(((b.p_N - a.p_N) / (2 * h) - sp.v_N).norm(), 1e-6 * (1 + sp.v_N.norm())) << "t " << t;
+    EXPECT_LT(((b.v_N - a.v_N) / (2 * h) - sp.a_N).norm(), 1e-4 * (1 + sp.a_N.norm())) << "t " << t;
+    EXPECT_NEAR(sp.yaw, yaw, 1e-12);
+    EXPECT_NEAR(sp.v_N.x(), 0.0, 1e-9);  // along the heading only, level
+    EXPECT_NEAR(sp.v_N.z(), 0.0, 1e-12);
+    EXPECT_NEAR(sp.p_N.z(), tr.at(0).p_N.z(), 1e-12);
+  }
+  EXPECT_EQ(tr.at(1.9).v_N.norm(), 0.0);
+  EXPECT_NEAR(tr.at(7.0).v_N.y(), 9.0, 1e-12);
+  // Distance: half the acceleration phase at full speed, then 9 m per second.
+  EXPECT_NEAR(tr.at(10.0).p_N.y() - tr.at(0).p_N.y(), 9.0 * (2.5 + 3.0), 1e-9);
+}
+
 TEST(FswTrajectory, NoYawRateFeedForwardWithoutYawAlongVelocity) {
   TrajectorySpec spec;
   spec.type = "figure8";

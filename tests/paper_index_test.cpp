@@ -69,6 +69,8 @@ TEST(PaperIndex, MalformedEntriesFailNamingTheComparison) {
   EXPECT_THROW(read_paper_index(index_with(", reference: r.yaml")), std::runtime_error);
   EXPECT_THROW(read_paper_index(index_with(", reference_over_cea_min: 2")), std::runtime_error);
   EXPECT_NO_THROW(read_paper_index(index_with(", reference: r.yaml, reference_over_cea_min: 2")));
+  EXPECT_THROW(read_paper_index(index_with(", agree_within: 0.15")), std::runtime_error);  // against what?
+  EXPECT_NO_THROW(read_paper_index(index_with(", agree_within: 0.15, paper_sea: 9")));
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The full `hongsim paper` suite (label "long": ~2-3 min on 2 cores, not in CI's fast set;
 // run it with `ctest --test-dir build -L long`). It must fly every experiment without a
-// failed run and keep the comparisons that go the paper's way (13 of 15, session 5).
+// failed run and keep the comparisons that go the paper's way (13 of 15, session 5), and check
+// the model against Table I's hover current (session 6).
 #include <gtest/gtest.h>
 
 #include "experiments/paper_suite.h"
@@ -37,7 +38,7 @@ TEST(PaperSuiteLong, EveryExperimentFliesAndTheRecordedDirectionsHold) {
   EXPECT_EQ(counted, 15);
   // Elevon commands per run: never past the mixers' 30 deg limit; the 95th percentile below
   // the largest.
-  ASSERT_EQ(j["elevon_command_max_deg"].size(), 14u);
+  ASSERT_EQ(j["elevon_command_max_deg"].size(), 15u);
   for (const auto& [run, peak] : j["elevon_command_max_deg"].items()) {
     EXPECT_LE(peak.get<double>(), 30.0 + 1e-9) << run;
     EXPECT_LE(j["elevon_command_p95_deg"][run].get<double>(), peak.get<double>()) << run;
@@ -50,6 +51,17 @@ TEST(PaperSuiteLong, EveryExperimentFliesAndTheRecordedDirectionsHold) {
   ASSERT_NE(agreements, std::string::npos);
   EXPECT_LT(report.find("**transition.pitch_min_deg**"), agreements);
   EXPECT_GT(report.find("**figure8.yaw_err_median_deg**"), agreements);
+  // Table I's currents as model checks: the hover current agrees (powertrain and rotors), the
+  // cruise current's reason sits where its agreement puts it.
+  for (const auto& c : j["comparisons"]) {
+    if (c["id"] == "cruise.hover_battery_a_mean") {
+      EXPECT_TRUE(c["agrees"].get<bool>()) << c.dump();
+    }
+    if (c["id"] == "cruise.battery_a_mean") {
+      const bool agrees = c["agrees"].get<bool>();
+      EXPECT_EQ(report.find("**cruise.battery_a_mean**") > agreements, agrees);
+    }
+  }
 }
 
 }  // namespace

@@ -54,6 +54,7 @@ const std::vector<ShortRun> kRuns = {
     {"wind_step_x_cea", 18, {{"yaw_err_max_deg", 125.6256, 10.5102}, {"roll_err_max_deg", 35.8922, 1.1910}}},
     {"wind_step_y_sea", 18, {{"yaw_err_max_deg", 8.0928, 0.3338}}},
     {"wind_step_y_cea", 18, {{"yaw_err_max_deg", 21.7077, 1.5257}}},
+    {"cruise_sea", 12, {{"battery_a_mean", 18.9231, 0.0675}, {"pitch_mean_deg", -42.0881, 0.0341}}},
     {"transition_sea", 7, {{"pitch_min_deg", -67.3636, 0.0522}, {"speed_max_m_s", 9.6164, 0.0078}}},
 };
 

@@ -104,6 +104,17 @@ void write_figures(const std::filesystem::path& dir, const std::map<std::string,
   }
 }
 
+// The summary table's last column: the direction, or for a model check its agreement.
+std::string last_column(const PaperComparison& c) {
+  if (c.direction_matches) return *c.direction_matches ? "yes" : "**no**";
+  if (c.agrees) {
+    std::ostringstream os;
+    os << "(model check) within " << std::lround(100 * *c.agree_within) << " %: " << (*c.agrees ? "yes" : "**no**");
+    return os.str();
+  }
+  return "(SEA only)";
+}
+
 }  // namespace
 
 std::vector<PaperComparison> read_paper_index(const std::filesystem::path& index) {
@@ -138,12 +149,15 @@ std::vector<PaperComparison> read_paper_index(const std::filesystem::path& index
     if (p.reference.empty() != !p.reference_over_cea_min)
       throw std::runtime_error(index.string() + ": comparison " + p.id +
                                ": 'reference' and 'reference_over_cea_min' go together");
+    p.agree_within = number(c["agree_within"]);
+    if (p.agree_within && !p.paper_sea)
+      throw std::runtime_error(index.string() + ": comparison " + p.id + ": 'agree_within' needs 'paper_sea'");
     if (c["why"]) p.why = c["why"].as<std::string>();
     for (const auto& kv : c) {
       static const std::set<std::string> known = {
           "id",           "metric",  "better", "sea", "cea", "paper_sea", "paper_cea", "cea_over_sea_min",
           "sea_over_cea_max", "sea_min", "sea_max", "required_direction", "reference", "reference_over_cea_min",
-          "why"};
+          "agree_within", "why"};
       const std::string key = kv.first.as<std::string>();
       if (!known.count(key))
         throw std::runtime_error(index.string() + ":" + std::to_string(kv.first.Mark().line + 1) + ": comparison " +
@@ -214,6 +228,7 @@ PaperResult run_paper_suite(const PaperOptions& o) {
       if (c.sea_min) { any = true; met = met && *c.sim_sea >= *c.sea_min; }
       if (c.sea_max) { any = true; met = met && *c.sim_sea <= *c.sea_max; }
       if (any) c.requirement_met = met;
+      if (c.agree_within) c.agrees = std::fabs(*c.sim_sea - *c.paper_sea) <= *c.agree_within * std::fabs(*c.paper_sea);
     }
     auto j = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
     comparisons.push_back({{"id", c.id}, {"sim_sea", j(c.sim_sea)}, {"sim_cea", j(c.sim_cea)},
@@ -222,6 +237,7 @@ PaperResult run_paper_suite(const PaperOptions& o) {
                                                                      : nlohmann::json(nullptr)},
                            {"requirement_met", c.requirement_met ? nlohmann::json(*c.requirement_met)
                                                                  : nlohmann::json(nullptr)},
+                           {"agrees", c.agrees ? nlohmann::json(*c.agrees) : nlohmann::json(nullptr)},
                            {"why", c.why}});
   }
   std::map<std::string, io::FlightLog> logs;
@@ -265,7 +281,7 @@ PaperResult run_paper_suite(const PaperOptions& o) {
   for (const auto& c : result.comparisons) {
     md << "| " << c.id << " | " << fmt(c.sim_sea) << " | " << fmt(c.sim_cea) << " | " << fmt(c.paper_sea) << " | "
        << fmt(c.paper_cea) << " | "
-       << (c.direction_matches ? (*c.direction_matches ? "yes" : "**no**") : std::string("(SEA only)")) << " |\n";
+       << last_column(c) << " |\n";
     if (c.direction_matches) { ++counted; matches += *c.direction_matches; }
   }
   md << "\n" << matches << " of " << counted << " SEA/CEA comparisons go the paper's way.\n\n";
@@ -284,7 +300,8 @@ PaperResult run_paper_suite(const PaperOptions& o) {
     md << "| " << c.id << " | " << req.str() << "| " << (*c.requirement_met ? "yes" : "**no**") << " |\n";
   }
   const auto disagrees = [](const PaperComparison& c) {
-    return (c.direction_matches && !*c.direction_matches) || (c.requirement_met && !*c.requirement_met);
+    return (c.direction_matches && !*c.direction_matches) || (c.requirement_met && !*c.requirement_met) ||
+           (c.agrees && !*c.agrees);
   };
   md << "\n## Where the simulation disagrees with the paper, and why\n\n";
   for (const auto& c : result.comparisons)

@@ -27,6 +27,10 @@ struct PaperComparison {
   std::filesystem::path reference;  // scenario file of the third run
   std::optional<double> reference_over_cea_min, sim_reference;
   std::optional<bool> requirement_met;
+  // A check of the model against a number of the paper that is not a SEA/CEA comparison
+  // (Table I's currents): it agrees when sim_sea is within this fraction of paper_sea.
+  std::optional<double> agree_within;
+  std::optional<bool> agrees;
   std::string why;  // where the simulation disagrees with the paper: the measured reason
 };
 

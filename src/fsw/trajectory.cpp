@@ -69,6 +69,23 @@ TrajectorySetpoint Trajectory::figure8(double t) const {
   return sp;
 }
 
+TrajectorySetpoint Trajectory::cruise(double t) const {
+  // Speed V smoothstep(u), u = (t - start) / T: distance V T (u^3 - u^4 / 2) while
+  // accelerating, then V per second; along the start heading, at the start height.
+  const double V = spec_.speed, T = spec_.accel_s;
+  const double u = std::clamp((t - spec_.start_s) / T, 0.0, 1.0);
+  const double distance = V * T * (u * u * u - 0.5 * u * u * u * u) + V * std::max(0.0, t - spec_.start_s - T);
+  const double speed = V * smoothstep(u);
+  const double accel = u > 0 && u < 1 ? V * 6 * u * (1 - u) / T : 0.0;
+  const Eigen::Vector3d dir_N(std::cos(start_yaw_), std::sin(start_yaw_), 0);
+  TrajectorySetpoint sp;
+  sp.yaw = start_yaw_;
+  sp.p_N = start_N_ + distance * dir_N;
+  sp.v_N = speed * dir_N;
+  sp.a_N = accel * dir_N;
+  return sp;
+}
+
 TrajectorySetpoint Trajectory::at(double t) const {
   TrajectorySetpoint sp;
   sp.yaw = start_yaw_;
@@ -103,6 +120,8 @@ TrajectorySetpoint Trajectory::at(double t) const {
       const double ramp = std::fabs(target) / (spec_.pitch_rate_deg_s * kDeg);
       sp.pitch = target * std::clamp((t - spec_.start_s) / ramp, 0.0, 1.0);
     }
+  } else if (spec_.type == "cruise") {
+    sp = cruise(t);
   }
   if (spec_.yaw_along_velocity && sp.v_N.head<2>().norm() > 0.2) {
     // Heading of the horizontal velocity and its rate (PX4 trajectory_setpoint.yawspeed),

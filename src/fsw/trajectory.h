@@ -2,7 +2,7 @@
 // The "onboard computer" of the paper's Fig. 3: setpoints as a function of time, in NED.
 // Position mode gets position plus velocity and acceleration feed-forward and a yaw; the
 // attitude-mode take-off gets an attitude and a manual throttle ramp; the transition gets a
-// pitch ramp with altitude hold.
+// pitch ramp with altitude hold; the cruise a straight level line at constant speed.
 #include <Eigen/Dense>
 
 #include <cmath>
@@ -33,6 +33,7 @@ class Trajectory {
 
  private:
   TrajectorySetpoint figure8(double t) const;
+  TrajectorySetpoint cruise(double t) const;
   TrajectorySpec spec_;
   bool attitude_mode_;
   Eigen::Vector3d start_N_;

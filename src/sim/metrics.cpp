@@ -62,7 +62,9 @@ std::vector<double> metric_signal(const io::FlightLog& log, const std::string& s
     for (std::size_t i = 0; i < v.size(); ++i) v[i] = std::sqrt(vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]);
     return v;
   }
-  if (s == "pos_x" || s == "pos_y" || s == "pos_z" || s == "elevon_saturated") return log.column(s);
+  if (s == "pos_x" || s == "pos_y" || s == "pos_z" || s == "elevon_saturated" || s == "battery_a" ||
+      s == "thrust_cmd")
+    return log.column(s);
   throw std::runtime_error("unknown metric signal '" + s + "'");
 }
 

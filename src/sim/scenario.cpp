@@ -259,7 +259,7 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
   if (r.has("trajectory")) {
     MapReader t(r.get("trajectory"), f, "trajectory");
     TrajectorySpec& tr = s.trajectory;
-    tr.type = t.text("type", "hold", {"hold", "steps", "figure8", "takeoff", "transition"});
+    tr.type = t.text("type", "hold", {"hold", "steps", "figure8", "takeoff", "transition", "cruise"});
     if (t.has("waypoints")) {
       int i = 0;
       for (const auto& n : t.get("waypoints"))
@@ -279,6 +279,8 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
     tr.ramp_s = t.number("ramp_time", tr.ramp_s, 0.01, 600);
     tr.pitch_deg = t.number("pitch_deg", tr.pitch_deg, -90, 90);
     tr.pitch_rate_deg_s = t.number("pitch_rate_deg_s", tr.pitch_rate_deg_s, 1, 1000);
+    tr.speed = t.number("speed", tr.speed, 0, 40);
+    tr.accel_s = t.number("accel_time", tr.accel_s, 0.1, 600);
     t.finish();
     if ((tr.type == "hold" || tr.type == "steps") && tr.waypoints.empty())
       t.fail(r.get("trajectory"), "trajectory '" + tr.type + "' needs waypoints");
@@ -313,7 +315,7 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
       if (m.id.empty()) mr.fail(n, "metric needs an id");
       m.signal = mr.text("signal", "", {"pos_err_norm", "x_err", "y_err", "z_err", "roll_err", "pitch_err",
                                         "yaw_err", "speed", "pitch", "roll", "yaw", "elevon_saturated",
-                                        "pos_x", "pos_y", "pos_z"});
+                                        "pos_x", "pos_y", "pos_z", "battery_a", "thrust_cmd"});
       m.stat = mr.text("stat", "", {"median_abs", "max_abs", "max", "min", "final", "mean", "rms"});
       m.from_s = mr.number("from", 0, 0);
       m.to_s = mr.number("to", 1e9, 0);

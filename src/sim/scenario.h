@@ -32,7 +32,7 @@ struct Waypoint {
 };
 
 struct TrajectorySpec {
-  // hold | steps | figure8 | takeoff | transition
+  // hold | steps | figure8 | takeoff | transition | cruise
   std::string type = "hold";
   std::vector<Waypoint> waypoints;    // hold (one) and steps
   // figure8: length along world x, width along y, centre, cycles, period, slow first/last cycles
@@ -45,6 +45,9 @@ struct TrajectorySpec {
   double height = 1.0, climb_s = 4.0, throttle_end = 0.7, ramp_s = 2.0;
   // transition: pitch to pitch_deg starting at start_s at pitch_rate_deg_s, then fly on
   double pitch_deg = -65, pitch_rate_deg_s = 30;
+  // cruise (position mode): from start_s accelerate along the start heading to `speed` over
+  // accel_s (smoothstep in speed), then fly on at it, level
+  double speed = 9.0, accel_s = 4.0;
 };
 
 struct MetricSpec {
