@@ -57,6 +57,125 @@ int airframe_geom(const mjModel* m, const std::string& name, int airframe_body, 
   return g;
 }
 
+// A box geom seen along `axis`: its half length along it and its section, (e1, e2, axis)
+// right-handed; throws unless one of its axes is the axis.
+struct BoxSection {
+  double half_axial = 0;
+  double e1[3], e2[3], half_width[2];
+};
+
+BoxSection box_section(const mjModel* m, int g, const double axis[3]) {
+  double ax[3][3];
+  geom_axes_B(m, g, ax);
+  BoxSection b;
+  int k_axis = -1, k1 = -1;
+  bool skewed = false;
+  for (int k = 0; k < 3; ++k) {
+    const double c = std::fabs(dot3(ax[k], axis));
+    if (c > 1 - 1e-6) k_axis = k;
+    else if (c > 1e-6) skewed = true;
+    else if (k1 < 0) k1 = k;
+  }
+  if (k_axis < 0 || skewed)
+    throw std::runtime_error("body_aero: pod geom '" + std::string(m->names + m->name_geomadr[g]) +
+                             "' is not aligned with the pod's axis");
+  b.half_axial = m->geom_size[3 * g + k_axis];
+  for (int i = 0; i < 3; ++i) b.e1[i] = ax[k1][i];
+  mju_cross(b.e2, axis, b.e1);
+  b.half_width[0] = m->geom_size[3 * g + k1];
+  b.half_width[1] = m->geom_size[3 * g + (3 - k_axis - k1)];
+  return b;
+}
+
+// The pod: boxes in a row along the first one's longest axis, nose first, cut off `length`
+// behind the nose.
+void add_pod(const mjModel* m, int airframe_body, double max_len, std::vector<CrossFlowSegment>& out) {
+  std::vector<int> geoms;
+  for (const std::string& name : param_words(m, "body_aero.pod.geoms")) {
+    const int g = airframe_geom(m, name, airframe_body, "body_aero.pod.geoms");
+    if (m->geom_type[g] != mjGEOM_BOX) throw std::runtime_error("body_aero: pod geom '" + name + "' must be a box");
+    geoms.push_back(g);
+  }
+  if (geoms.empty()) return;
+  double ax0[3][3];
+  geom_axes_B(m, geoms[0], ax0);
+  const double* size0 = m->geom_size + 3 * geoms[0];
+  const int k_long = static_cast<int>(std::max_element(size0, size0 + 3) - size0);
+  double axis[3] = {ax0[k_long][0], ax0[k_long][1], ax0[k_long][2]};
+  // Oriented nose -> tail: from the first geom towards the last (or the body origin).
+  const double* c_first = m->geom_pos + 3 * geoms.front();
+  double toward[3];
+  for (int i = 0; i < 3; ++i) toward[i] = (geoms.size() > 1 ? m->geom_pos[3 * geoms.back() + i] : 0.0) - c_first[i];
+  if (dot3(toward, axis) < 0)
+    for (double& a : axis) a = -a;
+
+  double s_nose = 1e9;
+  for (int g : geoms) s_nose = std::min(s_nose, dot3(m->geom_pos + 3 * g, axis) - box_section(m, g, axis).half_axial);
+  const double s_end = s_nose + param(m, "body_aero.pod.length");
+  const double added_mass = param(m, "body_aero.pod.added_mass");
+  double prev_area[2] = {0, 0};
+  bool first = true;
+  for (int g : geoms) {
+    const BoxSection b = box_section(m, g, axis);
+    const double* c = m->geom_pos + 3 * g;
+    const double s_c = dot3(c, axis);
+    const double s0 = s_c - b.half_axial, s1 = std::min(s_c + b.half_axial, s_end);
+    if (s1 <= s0) continue;
+    CrossFlowSegment proto{};
+    for (int i = 0; i < 3; ++i) {
+      proto.axis_B[i] = axis[i];
+      proto.e1_B[i] = b.e1[i];
+      proto.e2_B[i] = b.e2[i];
+    }
+    proto.half_width[0] = b.half_width[0];
+    proto.half_width[1] = b.half_width[1];
+    proto.cd_crossflow = param(m, "body_aero.pod.cd_crossflow");
+    // Cross flow along e1 meets the half width along e2, and vice versa.
+    const double area[2] = {added_mass * M_PI * b.half_width[1] * b.half_width[1],
+                            added_mass * M_PI * b.half_width[0] * b.half_width[0]};
+    for (int i = 0; i < 2; ++i) {
+      proto.added_area_growth[i] = area[i] - prev_area[i];
+      prev_area[i] = area[i];
+    }
+    if (first) {
+      proto.nose_area = 4 * b.half_width[0] * b.half_width[1];
+      proto.cd_nose = param(m, "body_aero.pod.cd_nose");
+      first = false;
+    }
+    add_segments(out, proto, c, s_c, s0, s1, max_len);
+  }
+}
+
+// The landing gear: round struts (capsules, cylinders) and spherical feet.
+void add_gear(const mjModel* m, int airframe_body, double max_len, std::vector<CrossFlowSegment>& out) {
+  for (const std::string& name : param_words(m, "body_aero.gear.geoms")) {
+    const int g = airframe_geom(m, name, airframe_body, "body_aero.gear.geoms");
+    double ax[3][3];
+    geom_axes_B(m, g, ax);
+    const double* c = m->geom_pos + 3 * g;
+    const double* size = m->geom_size + 3 * g;
+    CrossFlowSegment proto{};
+    proto.round = true;
+    proto.half_width[0] = proto.half_width[1] = size[0];
+    if (m->geom_type[g] == mjGEOM_SPHERE) {
+      proto.sphere = true;
+      proto.cd_sphere = param(m, "body_aero.gear.cd_sphere");
+      for (int i = 0; i < 3; ++i) proto.p_B[i] = c[i];
+      out.push_back(proto);
+    } else if (m->geom_type[g] == mjGEOM_CAPSULE || m->geom_type[g] == mjGEOM_CYLINDER) {
+      for (int i = 0; i < 3; ++i) {
+        proto.axis_B[i] = ax[2][i];
+        proto.e1_B[i] = ax[0][i];
+        proto.e2_B[i] = ax[1][i];
+      }
+      proto.cd_crossflow = param(m, "body_aero.gear.cd_crossflow");
+      add_segments(out, proto, c, 0.0, -size[1], size[1], max_len);
+    } else {
+      throw std::runtime_error("body_aero: gear geom '" + name + "' must be a capsule, cylinder or sphere");
+    }
+  }
+}
+
 }  // namespace
 
 BodyAero::BodyAero(const mjModel* m, StateLayout& layout, const BladeElementRotor* rotors)
@@ -66,113 +185,8 @@ BodyAero::BodyAero(const mjModel* m, StateLayout& layout, const BladeElementRoto
       rho_(param(m, "air.density")),
       on_(effect_enabled(m, "body_aero")) {
   const double max_len = param(m, "body_aero.segment_length");
-
-  // The pod: boxes in a row along a common axis, nose first.
-  const std::vector<std::string> pod = param_words(m, "body_aero.pod.geoms");
-  if (!pod.empty()) {
-    std::vector<int> geoms;
-    for (const std::string& name : pod) {
-      const int g = airframe_geom(m, name, airframe_body_, "body_aero.pod.geoms");
-      if (m->geom_type[g] != mjGEOM_BOX)
-        throw std::runtime_error("body_aero: pod geom '" + name + "' must be a box");
-      geoms.push_back(g);
-    }
-    double axes[3][3];
-    geom_axes_B(m, geoms[0], axes);
-    const double* size0 = m->geom_size + 3 * geoms[0];
-    const int k_axis = static_cast<int>(std::max_element(size0, size0 + 3) - size0);
-    double axis[3] = {axes[k_axis][0], axes[k_axis][1], axes[k_axis][2]};
-    // Oriented nose -> tail: from the first geom towards the last (or the body origin).
-    const double* c_first = m->geom_pos + 3 * geoms.front();
-    const double* c_last = m->geom_pos + 3 * geoms.back();
-    double toward[3];
-    for (int i = 0; i < 3; ++i) toward[i] = (geoms.size() > 1 ? c_last[i] : 0.0) - c_first[i];
-    if (dot3(toward, axis) < 0)
-      for (double& a : axis) a = -a;
-    const double length = param(m, "body_aero.pod.length");
-    const double added_mass = param(m, "body_aero.pod.added_mass");
-    double s_nose = 1e9;
-    for (int g : geoms) {
-      double ax[3][3];
-      geom_axes_B(m, g, ax);
-      double half = 0;
-      for (int k = 0; k < 3; ++k) {
-        const double c = std::fabs(dot3(ax[k], axis));
-        if (c > 1 - 1e-6) half = m->geom_size[3 * g + k];
-        else if (c > 1e-6)
-          throw std::runtime_error("body_aero: pod geom '" + std::string(m->names + m->name_geomadr[g]) +
-                                   "' is not aligned with the pod's axis");
-      }
-      s_nose = std::min(s_nose, dot3(m->geom_pos + 3 * g, axis) - half);
-    }
-    const double s_end = s_nose + length;
-    double prev_area[2] = {0, 0};
-    bool first = true;
-    for (int g : geoms) {
-      double ax[3][3];
-      geom_axes_B(m, g, ax);
-      CrossFlowSegment proto{};
-      for (int i = 0; i < 3; ++i) proto.axis_B[i] = axis[i];
-      // Section axes: the geom's two others, (e1, e2, axis) right-handed.
-      int k1 = -1;
-      double half_axial = 0;
-      for (int k = 0; k < 3; ++k) {
-        if (std::fabs(dot3(ax[k], axis)) > 1 - 1e-6) half_axial = m->geom_size[3 * g + k];
-        else if (k1 < 0) k1 = k;
-      }
-      for (int i = 0; i < 3; ++i) proto.e1_B[i] = ax[k1][i];
-      mju_cross(proto.e2_B, axis, proto.e1_B);
-      for (int k = 0; k < 3; ++k)
-        if (std::fabs(dot3(ax[k], proto.e2_B)) > 1 - 1e-6) proto.half_width[1] = m->geom_size[3 * g + k];
-      proto.half_width[0] = m->geom_size[3 * g + k1];
-      proto.cd_crossflow = param(m, "body_aero.pod.cd_crossflow");
-      // Cross flow along e1 meets the half width along e2, and vice versa.
-      const double area[2] = {added_mass * M_PI * proto.half_width[1] * proto.half_width[1],
-                              added_mass * M_PI * proto.half_width[0] * proto.half_width[0]};
-      const double* c = m->geom_pos + 3 * g;
-      const double s_c = dot3(c, axis);
-      const double s0 = s_c - half_axial, s1 = std::min(s_c + half_axial, s_end);
-      if (s1 <= s0) continue;
-      for (int i = 0; i < 2; ++i) {
-        proto.added_area_growth[i] = area[i] - prev_area[i];
-        prev_area[i] = area[i];
-      }
-      if (first) {
-        proto.nose_area = 4 * proto.half_width[0] * proto.half_width[1];
-        proto.cd_nose = param(m, "body_aero.pod.cd_nose");
-        first = false;
-      }
-      add_segments(segments_, proto, c, s_c, s0, s1, max_len);
-    }
-  }
-
-  // The landing gear: round struts and spherical feet.
-  for (const std::string& name : param_words(m, "body_aero.gear.geoms")) {
-    const int g = airframe_geom(m, name, airframe_body_, "body_aero.gear.geoms");
-    double ax[3][3];
-    geom_axes_B(m, g, ax);
-    CrossFlowSegment proto{};
-    const double* c = m->geom_pos + 3 * g;
-    const double* size = m->geom_size + 3 * g;
-    proto.round = true;
-    proto.half_width[0] = proto.half_width[1] = size[0];
-    if (m->geom_type[g] == mjGEOM_SPHERE) {
-      proto.sphere = true;
-      proto.cd_sphere = param(m, "body_aero.gear.cd_sphere");
-      for (int i = 0; i < 3; ++i) proto.p_B[i] = c[i];
-      segments_.push_back(proto);
-    } else if (m->geom_type[g] == mjGEOM_CAPSULE || m->geom_type[g] == mjGEOM_CYLINDER) {
-      for (int i = 0; i < 3; ++i) {
-        proto.axis_B[i] = ax[2][i];
-        proto.e1_B[i] = ax[0][i];
-        proto.e2_B[i] = ax[1][i];
-      }
-      proto.cd_crossflow = param(m, "body_aero.gear.cd_crossflow");
-      add_segments(segments_, proto, c, 0.0, -size[1], size[1], max_len);
-    } else {
-      throw std::runtime_error("body_aero: gear geom '" + name + "' must be a capsule, cylinder or sphere");
-    }
-  }
+  add_pod(m, airframe_body_, max_len, segments_);
+  add_gear(m, airframe_body_, max_len, segments_);
 
   telemetry_offset_ = layout.reserve("body_aero.telemetry", BodyAeroTelemetry::kSize);
   interval_ = std::max(1, static_cast<int>(std::lround(1.0 / (param(m, "body_aero.update_hz") * m->opt.timestep))));
