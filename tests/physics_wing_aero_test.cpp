@@ -15,6 +15,7 @@
 #include "physics/fast_atan2.h"
 #include "physics/flap_load_share.h"
 #include "physics/propwash.h"
+#include "physics/rotor_slipstreams.h"
 #include "physics/wing_aero.h"
 #include "sim/composite_wind.h"
 #include "sim/fan_wind.h"
@@ -344,6 +345,32 @@ TEST(PhysicsPropwash, ImmersedFractionIsSmoothAcrossTheSlipstreamEdge) {
   // Upstream of the disc at 2 R: outside the inflow region.
   const double ahead[3] = {0, 0, 0.4};
   EXPECT_EQ(sample_slipstream(p, tube, ahead, span, w).fraction, 0.0);
+}
+
+// Two tubes seen by one strip: the fractions add (capped at 1) and the increments are averaged
+// with them as weights; one tube alone is its own sample.
+TEST(PhysicsPropwash, OverlappingSlipstreamsAverageTheirIncrements) {
+  PropwashParams p;
+  p.swirl = 0;
+  const double axis[3] = {0, 0, 1}, u[3] = {0, 0, 0}, normal[3] = {1, 0, 0}, span[3] = {0, 1, 0};
+  const double hub_a[3] = {0, -0.05, 0}, hub_b[3] = {0, 0.05, 0};
+  RotorSlipstreams two;
+  two.tubes[0] = make_slipstream_tube(p, hub_a, axis, 0.19, 6.0, u, normal, 1.0, 0.2, 1.225);
+  two.tubes[1] = make_slipstream_tube(p, hub_b, axis, 0.19, 3.0, u, normal, -1.0, 0.1, 1.225);
+  two.count = 2;
+  const double pt[3] = {0, 0.02, -0.28};
+  const SlipstreamSample a = sample_slipstream(p, two.tubes[0], pt, span, 0.05);
+  const SlipstreamSample b = sample_slipstream(p, two.tubes[1], pt, span, 0.05);
+  ASSERT_GT(a.fraction, 0.0);
+  ASSERT_GT(b.fraction, 0.0);
+  const SlipstreamSample both = two.sample(p, pt, span, 0.05, true);
+  EXPECT_NEAR(both.fraction, std::min(1.0, a.fraction + b.fraction), 1e-15);
+  EXPECT_NEAR(both.dv_W[2], (a.fraction * a.dv_W[2] + b.fraction * b.dv_W[2]) / (a.fraction + b.fraction), 1e-12);
+  RotorSlipstreams one = two;
+  one.count = 1;
+  const SlipstreamSample alone = one.sample(p, pt, span, 0.05, true);
+  EXPECT_EQ(alone.fraction, a.fraction);
+  EXPECT_EQ(alone.dv_W[2], a.dv_W[2]);
 }
 
 TEST(PhysicsPropwash, SwirlTurnsWithTheRotorAndCrossFlowSkewsTheTube) {
