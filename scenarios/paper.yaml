@@ -94,6 +94,8 @@ comparisons:
        loop finds the trim at pitch -42 deg (the wing 48 deg to the flow, post-stall), thrust 20.5 N of the
        22 N weight: the estimated wing (0.31 m2 with canard and elevons, chord 0.22 m from photos, docs/airframe.md)
        carries little at 9 m/s, and the cyclic holds its nose-down moment at A 0.09-0.1 of A_max 0.1. It is
-       the gap under the transition's: the real wing must be larger or lift more at high angle of attack
-       (level flight at 9 m/s on the wing alone needs C_L ~1.4 on this area)."}
+       the gap under the transition's: level flight at 9 m/s on the wing alone needs C_L ~1.4 on this area,
+       twice the model's maximum (0.68). A larger wing with the same polar makes cruise and transition worse
+       (chord 0.30 m: 25-28 A, pitch_min -69 to -80 deg; docs/flight.md): it takes the real wing's area and
+       maximum lift together, which the paper does not give."}
 
