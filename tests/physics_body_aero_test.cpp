@@ -26,12 +26,6 @@ constexpr double kIdentity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
 
 ModelPtr hong_he() { return load_model(bundled_model("hong_he.xml")); }
 
-const BodyAero& body_aero_of(const mjModel* m, StateLayout& layout) {
-  static std::unique_ptr<BodyAero> keep;
-  keep = std::make_unique<BodyAero>(m, layout, nullptr);
-  return *keep;
-}
-
 const double* body_telemetry(const Simulation& sim) {
   for (const auto& s : sim.layout().slots())
     if (s.owner == "body_aero.telemetry") return sim.data()->userdata + s.offset;
@@ -41,7 +35,7 @@ const double* body_telemetry(const Simulation& sim) {
 TEST(BodyAero, GeometryComesFromTheGeoms) {
   ModelPtr m = hong_he();
   StateLayout layout;
-  const BodyAero& aero = body_aero_of(m.get(), layout);
+  const BodyAero aero(m.get(), layout, nullptr);
   double nose = 1e9, end = -1e9, pod_length = 0;
   int feet = 0, strut_segments = 0;
   double strut_length = 0;
@@ -74,7 +68,7 @@ TEST(BodyAero, GeometryComesFromTheGeoms) {
 TEST(BodyAero, BroadsideFlowGivesTheCrossFlowDrag) {
   ModelPtr m = hong_he();
   StateLayout layout;
-  const BodyAero& aero = body_aero_of(m.get(), layout);
+  const BodyAero aero(m.get(), layout, nullptr);
   const double u[3] = {-6.0, 0, 0};  // air moving towards body -x
   double sum = 0, expected = 0;
   for (const CrossFlowSegment& s : aero.segments()) {
@@ -97,7 +91,7 @@ TEST(BodyAero, BroadsideFlowGivesTheCrossFlowDrag) {
 TEST(BodyAero, SlenderBodyNormalForceAtTheNose) {
   ModelPtr m = hong_he();
   StateLayout layout;
-  const BodyAero& aero = body_aero_of(m.get(), layout);
+  const BodyAero aero(m.get(), layout, nullptr);
   const double alpha = 10 * M_PI / 180, V = 9.0;
   const double u[3] = {-V * std::sin(alpha), 0, V * std::cos(alpha)};  // from the nose, cross flow -x
   double n_start = 0, axial = 0;
@@ -118,7 +112,7 @@ TEST(BodyAero, SlenderBodyNormalForceAtTheNose) {
 TEST(BodyAero, FeetTakeSphereDrag) {
   ModelPtr m = hong_he();
   StateLayout layout;
-  const BodyAero& aero = body_aero_of(m.get(), layout);
+  const BodyAero aero(m.get(), layout, nullptr);
   const double u[3] = {3, -4, 0};
   for (const CrossFlowSegment& s : aero.segments()) {
     if (!s.sphere) continue;
