@@ -35,12 +35,16 @@ double projected_width(const CrossFlowSegment& s, const double e1[3], const doub
 void add_segments(std::vector<CrossFlowSegment>& out, const CrossFlowSegment& proto, const double centre[3],
                   double s_centre, double s0, double s1, double max_len) {
   const int n = std::max(1, static_cast<int>(std::ceil((s1 - s0) / max_len - 1e-9)));
+  const double span_width =
+      proto.round ? 2 * proto.half_width[0]
+                  : 2 * (proto.half_width[0] * std::fabs(proto.e1_B[1]) + proto.half_width[1] * std::fabs(proto.e2_B[1]));
   const double len = (s1 - s0) / n;
   for (int k = 0; k < n; ++k) {
     CrossFlowSegment s = proto;
     const double sm = s0 + (k + 0.5) * len - s_centre;
     for (int i = 0; i < 3; ++i) s.p_B[i] = centre[i] + sm * s.axis_B[i];
     s.length_m = len;
+    s.span_width = span_width;
     if (k > 0) {  // the section's growth and the nose face belong to its first segment
       s.added_area_growth[0] = s.added_area_growth[1] = 0;
       s.nose_area = 0;
@@ -160,6 +164,7 @@ void add_gear(const mjModel* m, int airframe_body, double max_len, std::vector<C
     if (m->geom_type[g] == mjGEOM_SPHERE) {
       proto.sphere = true;
       proto.cd_sphere = param(m, "body_aero.gear.cd_sphere");
+      proto.span_width = 2 * size[0];
       for (int i = 0; i < 3; ++i) proto.p_B[i] = c[i];
       out.push_back(proto);
     } else if (m->geom_type[g] == mjGEOM_CAPSULE || m->geom_type[g] == mjGEOM_CYLINDER) {
@@ -256,10 +261,7 @@ void BodyAero::step(const mjModel* m, mjData* d, const StepContext& ctx) const {
     // Immersed and free parts (exact for a piecewise uniform slipstream).
     double a_W[3];
     rotate(R, s.axis_B, a_W);
-    const double span_width =
-        s.round ? 2 * s.half_width[0]
-                : 2 * (s.half_width[0] * std::fabs(s.e1_B[1]) + s.half_width[1] * std::fabs(s.e2_B[1]));
-    const SlipstreamSample in = slip.sample(propwash_, p_W, span_W, span_width, true);
+    const SlipstreamSample in = slip.sample(propwash_, p_W, span_W, s.span_width, true);
     double f[3], f_start[3];
     segment_force(s, R, u, f, f_start);
     if (in.fraction > 0) {

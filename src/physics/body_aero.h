@@ -55,6 +55,7 @@ struct CrossFlowSegment {
   double cd_nose;
   bool sphere;           // a foot: drag only, radius half_width[0]
   double cd_sphere;
+  double span_width;     // extent along body y: the width the slipstream sample integrates over
 };
 
 class BodyAero final : public Effect {
