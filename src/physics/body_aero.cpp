@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "physics/held_update.h"
 #include "physics/rotor_geometry.h"
 #include "physics/rotor_slipstreams.h"
 #include "sim/model.h"
@@ -194,7 +195,7 @@ BodyAero::BodyAero(const mjModel* m, StateLayout& layout, const BladeElementRoto
   add_gear(m, airframe_body_, max_len, segments_);
 
   telemetry_offset_ = layout.reserve("body_aero.telemetry", BodyAeroTelemetry::kSize);
-  interval_ = std::max(1, static_cast<int>(std::lround(1.0 / (param(m, "body_aero.update_hz") * m->opt.timestep))));
+  interval_ = steps_per_update(param(m, "body_aero.update_hz"), m->opt.timestep);
   hold_offset_ = layout.reserve("body_aero.hold", 1 + 6);
 }
 
@@ -237,9 +238,7 @@ void BodyAero::step(const mjModel* m, mjData* d, const StepContext& ctx) const {
   if (!on_) return;
   double* hold = d->userdata + hold_offset_;
   double* xfrc = d->xfrc_applied + 6 * airframe_body_;
-  const bool evaluate = hold[0] == 0.0;
-  hold[0] = evaluate && interval_ > 1 ? interval_ - 1 : std::max(hold[0] - 1.0, 0.0);
-  if (!evaluate) {
+  if (!update_due(hold[0], interval_)) {
     for (int i = 0; i < 6; ++i) xfrc[i] += hold[1 + i];
     return;
   }

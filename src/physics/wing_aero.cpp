@@ -10,6 +10,7 @@
 #include "physics/blade_element_rotor.h"
 #include "physics/elevon_ground_effect.h"
 #include "physics/fast_atan2.h"
+#include "physics/held_update.h"
 #include "physics/rotor_geometry.h"
 #include "physics/rotor_slipstreams.h"
 #include "physics/servo_effect.h"
@@ -204,7 +205,7 @@ WingAero::WingAero(const mjModel* m, StateLayout& layout, const BladeElementRoto
   }
   telemetry_offset_ = layout.reserve("wing_aero.telemetry", WingAeroTelemetry::size(n_elevons()));
   // Evaluation rate: every interval_-th physics step, forces held in between.
-  interval_ = std::max(1, static_cast<int>(std::lround(1.0 / (param(m, "wing_aero.update_hz") * m->opt.timestep))));
+  interval_ = steps_per_update(param(m, "wing_aero.update_hz"), m->opt.timestep);
   hold_offset_ = layout.reserve("wing_aero.hold", 1 + 6 * (n_elevons() + 1));
 }
 
@@ -223,9 +224,7 @@ void WingAero::step(const mjModel* m, mjData* d, const StepContext& ctx) const {
   // Zero-order hold between evaluations: re-apply the forces of the last one.
   double* hold = d->userdata + hold_offset_;
   const int ne_hold = n_elevons();
-  const bool evaluate = hold[0] == 0.0;
-  hold[0] = evaluate && interval_ > 1 ? interval_ - 1 : std::max(hold[0] - 1.0, 0.0);
-  if (!evaluate) {
+  if (!update_due(hold[0], interval_)) {
     for (int b = 0; b <= ne_hold; ++b) {
       const int id = b == 0 ? airframe_body_ : elevons_[b - 1].body;
       for (int i = 0; i < 6; ++i) d->xfrc_applied[6 * id + i] += hold[1 + 6 * b + i];
