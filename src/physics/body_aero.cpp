@@ -14,8 +14,6 @@
 namespace hongsim {
 namespace {
 
-double dot3(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
 // Columns of a geom's rotation in its body frame: its axes.
 void geom_axes_B(const mjModel* m, int g, double axes[3][3]) {
   double R[9];
@@ -24,12 +22,10 @@ void geom_axes_B(const mjModel* m, int g, double axes[3][3]) {
     for (int i = 0; i < 3; ++i) axes[k][i] = R[3 * i + k];
 }
 
-void rotate(const double R[9], const double v[3], double out[3]) { mju_rotVecMat(out, v, R); }
-
 // Width of the section seen by a cross flow along unit e (e perpendicular to the axis).
 double projected_width(const CrossFlowSegment& s, const double e1[3], const double e2[3], const double e[3]) {
   if (s.round) return 2 * s.half_width[0];
-  return 2 * (s.half_width[0] * std::fabs(dot3(e, e2)) + s.half_width[1] * std::fabs(dot3(e, e1)));
+  return 2 * (s.half_width[0] * std::fabs(mju_dot3(e, e2)) + s.half_width[1] * std::fabs(mju_dot3(e, e1)));
 }
 
 // Cut [s0, s1] along `axis` through `centre` into segments no longer than `max_len`.
@@ -76,7 +72,7 @@ BoxSection box_section(const mjModel* m, int g, const double axis[3]) {
   int k_axis = -1, k1 = -1;
   bool skewed = false;
   for (int k = 0; k < 3; ++k) {
-    const double c = std::fabs(dot3(ax[k], axis));
+    const double c = std::fabs(mju_dot3(ax[k], axis));
     if (c > 1 - 1e-6) k_axis = k;
     else if (c > 1e-6) skewed = true;
     else if (k1 < 0) k1 = k;
@@ -111,11 +107,11 @@ void add_pod(const mjModel* m, int airframe_body, double max_len, std::vector<Cr
   const double* c_first = m->geom_pos + 3 * geoms.front();
   double toward[3];
   for (int i = 0; i < 3; ++i) toward[i] = (geoms.size() > 1 ? m->geom_pos[3 * geoms.back() + i] : 0.0) - c_first[i];
-  if (dot3(toward, axis) < 0)
+  if (mju_dot3(toward, axis) < 0)
     for (double& a : axis) a = -a;
 
   double s_nose = 1e9;
-  for (int g : geoms) s_nose = std::min(s_nose, dot3(m->geom_pos + 3 * g, axis) - box_section(m, g, axis).half_axial);
+  for (int g : geoms) s_nose = std::min(s_nose, mju_dot3(m->geom_pos + 3 * g, axis) - box_section(m, g, axis).half_axial);
   const double s_end = s_nose + param(m, "body_aero.pod.length");
   const double added_mass = param(m, "body_aero.pod.added_mass");
   double prev_area[2] = {0, 0};
@@ -123,7 +119,7 @@ void add_pod(const mjModel* m, int airframe_body, double max_len, std::vector<Cr
   for (int g : geoms) {
     const BoxSection b = box_section(m, g, axis);
     const double* c = m->geom_pos + 3 * g;
-    const double s_c = dot3(c, axis);
+    const double s_c = mju_dot3(c, axis);
     const double s0 = s_c - b.half_axial, s1 = std::min(s_c + b.half_axial, s_end);
     if (s1 <= s0) continue;
     CrossFlowSegment proto{};
@@ -214,10 +210,10 @@ void BodyAero::segment_force(const CrossFlowSegment& s, const double R[9], const
     return;
   }
   double a[3], e1[3], e2[3];
-  rotate(R, s.axis_B, a);
-  rotate(R, s.e1_B, e1);
-  rotate(R, s.e2_B, e2);
-  const double ua = dot3(u, a);
+  mju_rotVecMat(a, s.axis_B, R);
+  mju_rotVecMat(e1, s.e1_B, R);
+  mju_rotVecMat(e2, s.e2_B, R);
+  const double ua = mju_dot3(u, a);
   const double un[3] = {u[0] - ua * a[0], u[1] - ua * a[1], u[2] - ua * a[2]};
   const double un_norm = mju_norm3(un);
   if (un_norm > 1e-12) {
@@ -227,8 +223,8 @@ void BodyAero::segment_force(const CrossFlowSegment& s, const double R[9], const
   }
   if (ua > 0) {  // air arriving at the nose
     const double c = std::cos(0.5 * std::atan2(un_norm, ua));
-    const double g1 = rho_ * ua * c * s.added_area_growth[0] * dot3(un, e1);
-    const double g2 = rho_ * ua * c * s.added_area_growth[1] * dot3(un, e2);
+    const double g1 = rho_ * ua * c * s.added_area_growth[0] * mju_dot3(un, e1);
+    const double g2 = rho_ * ua * c * s.added_area_growth[1] * mju_dot3(un, e2);
     const double axial = 0.5 * rho_ * s.cd_nose * s.nose_area * ua * ua;
     for (int i = 0; i < 3; ++i) f_start[i] = g1 * e1[i] + g2 * e2[i] + axial * a[i];
   }
@@ -251,7 +247,7 @@ void BodyAero::step(const mjModel* m, mjData* d, const StepContext& ctx) const {
   double F[3] = {0, 0, 0}, M[3] = {0, 0, 0};  // about the world origin
   for (const CrossFlowSegment& s : segments_) {
     double p_W[3], v_W[3], w_W[3], wind_W[3];
-    rotate(R, s.p_B, p_W);
+    mju_rotVecMat(p_W, s.p_B, R);
     mju_addTo3(p_W, p_A);
     body_point_velocity_W(m, d, airframe_body_, p_W, v_W, w_W);
     ctx.wind->velocity_W(p_W, d->time, wind_W);
@@ -259,7 +255,7 @@ void BodyAero::step(const mjModel* m, mjData* d, const StepContext& ctx) const {
     mju_sub3(u, wind_W, v_W);
     // Immersed and free parts (exact for a piecewise uniform slipstream).
     double a_W[3];
-    rotate(R, s.axis_B, a_W);
+    mju_rotVecMat(a_W, s.axis_B, R);
     const SlipstreamSample in = slip.sample(propwash_, p_W, span_W, s.span_width, true);
     double f[3], f_start[3];
     segment_force(s, R, u, f, f_start);
