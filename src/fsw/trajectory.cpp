@@ -15,6 +15,9 @@ double smoothstep(double x) {
   return x * x * (3 - 2 * x);
 }
 
+// d smoothstep / dx (0 outside (0, 1)).
+double smoothstep_slope(double x) { return x > 0 && x < 1 ? 6 * x * (1 - x) : 0.0; }
+
 Eigen::Vector3d to_ned(const std::array<double, 3>& p_W) {
   return frames::ned_from_world({p_W[0], p_W[1], p_W[2]});
 }
@@ -76,7 +79,7 @@ TrajectorySetpoint Trajectory::cruise(double t) const {
   const double u = std::clamp((t - spec_.start_s) / T, 0.0, 1.0);
   const double distance = V * T * (u * u * u - 0.5 * u * u * u * u) + V * std::max(0.0, t - spec_.start_s - T);
   const double speed = V * smoothstep(u);
-  const double accel = u > 0 && u < 1 ? V * 6 * u * (1 - u) / T : 0.0;
+  const double accel = V * smoothstep_slope(u) / T;
   const Eigen::Vector3d dir_N(std::cos(start_yaw_), std::sin(start_yaw_), 0);
   TrajectorySetpoint sp;
   sp.yaw = start_yaw_;
@@ -106,7 +109,7 @@ TrajectorySetpoint Trajectory::at(double t) const {
     } else {
       // Gradual take-off: the height setpoint rises smoothly over climb_time.
       const double u = smoothstep(t / spec_.climb_s);
-      const double du = (t > 0 && t < spec_.climb_s) ? 6 * (t / spec_.climb_s) * (1 - t / spec_.climb_s) / spec_.climb_s : 0;
+      const double du = smoothstep_slope(t / spec_.climb_s) / spec_.climb_s;
       sp.p_N = start_N_ + Eigen::Vector3d(0, 0, -spec_.height * u);
       sp.v_N = Eigen::Vector3d(0, 0, -spec_.height * du);
       sp.thrust_limit_norm = smoothstep(t / spec_.ramp_s);
