@@ -18,5 +18,10 @@
     <numeric name="imu.accel_bias_sigma" data="0.02"/>
     <numeric name="imu.gyro_bias_walk" data="3.9e-5"/>
     <numeric name="imu.accel_bias_walk" data="6e-3"/>
+    <!-- Constant, uncalibrated gyro offset (body frame, rad/s) on top of the random turn-on
+         bias, which the flight software's calibration knows and this one it does not.
+         Range +-0.1 rad/s (5.7 deg/s): the ICM-20689's uncalibrated zero-rate offset
+         tolerance (+-5 deg/s, datasheet) with margin; 0 0 0 = off. -->
+    <numeric name="imu.gyro_bias_rad_s" data="0 0 0"/>
   </custom>
 </mujoco>

@@ -9,5 +9,9 @@
   <custom>
     <!-- ISA sea-level air; the paper's lab in Hong Kong is at sea level. -->
     <numeric name="air.density" data="1.225"/>
+    <!-- Constant wind everywhere (world frame, m/s), added to the scenario's fans and gusts
+         (sim/steady_wind.h). Range +-10 m/s: above what the airframe can hover in (the
+         paper's fans give 4.5 m/s); 0 0 0 = still lab air. -->
+    <numeric name="wind.steady_m_s" data="0 0 0"/>
   </custom>
 </mujoco>

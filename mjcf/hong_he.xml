@@ -275,6 +275,11 @@
          controller does not know it: its integrators trim it in flight. -->
     <numeric name="com_offset.enabled" data="1"/>
     <numeric name="com_offset.offset_B_m" data="-0.002 0 0"/>
+    <!-- ================= mass_error: payload the model lacks (physics/mass_error.h) ========
+         A point mass at the aircraft's centre of mass; the flight software keeps the nominal
+         mass. Range 0 .. 1 kg: a second battery, a heavier sensor than the 0.5 kg LiDAR,
+         mounts and cabling added after weighing; estimate. 0 = off. -->
+    <numeric name="mass_error.delta_kg" data="0"/>
   </custom>
 
   <keyframe>

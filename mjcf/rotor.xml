@@ -126,5 +126,27 @@
     <numeric name="encoder.bits" data="12"/>
     <numeric name="encoder.offset_residual_deg" data="0.5"/>
     <numeric name="encoder.pwm_latency" data="1"/>
+    <!-- AS5600 slow filter (src/sensors/encoder.h): the chip's output lags the magnet by its
+         filter's step-response delay, datasheet SF settings 2x/4x/8x/16x = 0.286/0.55/1.1/
+         2.2 ms; range 0 .. 2.5 ms covers all. 0 (off) keeps the model as calibrated, with the
+         delay taken as absorbed by the PWM latency compensation. -->
+    <numeric name="encoder.filter_delay_s" data="0"/>
+
+    <!-- Named effects whose value here is "absent" (no .enabled switch; the gap workflow's
+         candidates, docs in src/sim/params.cpp). -->
+    <!-- Blade hinge bearing friction (physics/blade_hinge_friction.h): written into every
+         blade hinge's dof_frictionloss at Simulation construction, so it MUST equal the
+         frictionloss of the blade_hinge class above (tests/physics_blade_hinge_friction_test.cpp).
+         Range 0 .. 0.02 N m: frictionless to dry/contaminated grip bearings (mu ~ 0.02 on
+         the ~260 N centrifugal load at 4 mm), estimate. -->
+    <numeric name="blade_hinge.frictionloss_nm" data="1.5e-3"/>
+    <!-- Mass imbalance of rotor 1 (physics/blade_mass_imbalance.h): a point mass on blade 1
+         at its centre of mass. Range 0 .. 4 g: blade-to-blade mass spread of folding carbon
+         props (~0.5 g) up to repair tape or a mis-assembled grip screw set, ~1/4 of the 17 g
+         blade body; estimate. -->
+    <numeric name="blade_mass_imbalance.delta_kg" data="0"/>
+    <!-- Lift lost by damaged (chipped, nicked) blades, per rotor (physics/blade_element_rotor.h):
+         range 0 .. 0.5 (a tip missing), estimate. -->
+    <numeric name="rotor_thrust_loss.fraction" data="0 0"/>
   </custom>
 </mujoco>

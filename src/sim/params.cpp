@@ -71,6 +71,10 @@ std::vector<ParamSpec> build_catalog() {
       {"motor_esc.no_load_current_a", 1, 0.0, 5.0, false, "A"},
       {"motor_esc.current_limit_a", 1, 1.0, 200.0, false, "A, ESC current limit"},
       {"motor_esc.latency_s", 1, 0.0, 0.01, false, "s, command-to-PWM latency"},
+      // Effects without an ".enabled" switch: the absent value (0) is "off" and leaves the
+      // simulation bit-identical; a model without the parameter behaves as at 0.
+      {"esc_lag.tau_s", 1, 0.0, 0.06, false,
+       "s, first-order lag of the ESC's throttle filtering after the latency; 0 = off (no switch)"},
 
       sw("battery"),
       {"battery.cells", 1, 1, 14, true, "series cells"},
@@ -84,6 +88,15 @@ std::vector<ParamSpec> build_catalog() {
       {"encoder.bits", 1, 8, 16, true, "resolution"},
       {"encoder.offset_residual_deg", 1, -10, 10, false, "deg, residual after calibration"},
       {"encoder.pwm_latency", 1, 0, 1, true, "1: reading available at the PWM falling edge"},
+      {"encoder.filter_delay_s", 1, 0, 0.0025, false,
+       "s, AS5600 slow-filter delay: the sampled angle is the one of this long ago; 0 = off (no switch)"},
+      {"blade_hinge.frictionloss_nm", 1, 0, 0.02, false,
+       "N m, dof_frictionloss of every blade hinge, set at Simulation construction "
+       "(no switch; equals the blade_hinge class value of mjcf/rotor.xml in the bundled models)"},
+      {"blade_mass_imbalance.delta_kg", 1, 0, 0.004, false,
+       "kg, point mass added at rotor 1 blade 1's centre of mass (inertia about it kept); 0 = off (no switch)"},
+      {"rotor_thrust_loss.fraction", 2, 0, 0.5, false,
+       "per rotor, fraction of the blade-element lift lost (chipped blades; drag kept); 0 = off (no switch)"},
 
       sw("servo"),
       {"servo.update_hz", 1, 10, 1000, false, "Hz, PWM frame rate"},
@@ -122,6 +135,8 @@ std::vector<ParamSpec> build_catalog() {
       {"body_aero.gear.cd_sphere", 1, 0, 2, false, "drag of the feet (spheres) per frontal area"},
       sw("com_offset"),
       {"com_offset.offset_B_m", 3, -0.05, 0.05, false, "m, airframe centre of mass shift in the body frame"},
+      {"mass_error.delta_kg", 1, 0, 1.0, false,
+       "kg, payload the model lacks: point mass at the aircraft's centre of mass; 0 = off (no switch)"},
       sw("ground_pitch_disturbance"),
       {"ground_pitch_disturbance.moment_coeff", 1, -0.1, 0.1, false, "tau_y / (T D) at h = 0"},
       {"ground_pitch_disturbance.stiffness_coeff", 1, -1, 1, false, "tau_y / (T D) per rad of pitch at h = 0"},
@@ -134,6 +149,11 @@ std::vector<ParamSpec> build_catalog() {
       {"imu.accel_bias_sigma", 1, 0, 2.0, false, "m/s^2"},
       {"imu.gyro_bias_walk", 1, 0, 0.1, false, "rad/s/sqrt(s)"},
       {"imu.accel_bias_walk", 1, 0, 1.0, false, "m/s^2/sqrt(s)"},
+      {"imu.gyro_bias_rad_s", 3, -0.1, 0.1, false,
+       "rad/s, constant uncalibrated gyro offset, body frame, on top of the random bias; 0 0 0 = off (no switch)"},
+
+      {"wind.steady_m_s", 3, -10, 10, false,
+       "m/s, world frame, constant wind added to the scenario's wind field; 0 0 0 = off (no switch)"},
   };
 }
 
