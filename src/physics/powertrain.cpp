@@ -10,7 +10,8 @@ Powertrain::Powertrain(const mjModel* m, StateLayout& layout, int throttle_slot)
     : rotors_(find_rotors(m)),
       motor_on_(effect_enabled(m, "motor_esc")),
       battery_on_(effect_enabled(m, "battery")),
-      throttle_slot_(throttle_slot) {
+      throttle_slot_(throttle_slot),
+      lag_(has_param(m, "esc_lag.tau_s") ? param(m, "esc_lag.tau_s") : 0.0, m->opt.timestep) {
   motor_.kv_rpm_per_v = param(m, "motor_esc.kv_rpm_per_v");
   motor_.resistance_ohm = param(m, "motor_esc.resistance_ohm");
   motor_.inductance_h = param(m, "motor_esc.inductance_h");
@@ -32,11 +33,14 @@ Powertrain::Powertrain(const mjModel* m, StateLayout& layout, int throttle_slot)
   delay_fraction_ = steps - std::floor(steps);
   rotor_slot_ = layout.reserve("motor_esc", static_cast<int>(rotors_.size()) * (3 + delay_len_));
   battery_slot_ = layout.reserve("battery", 3);  // soc, current, terminal voltage
+  if (lag_.on()) lag_slot_ = layout.reserve("esc_lag", static_cast<int>(rotors_.size()));
 }
 
 void Powertrain::reset(const mjModel*, mjData* d) const {
   for (std::size_t i = 0; i < rotors_.size(); ++i)
     for (int k = 0; k < 3 + delay_len_; ++k) d->userdata[rotor_slot(static_cast<int>(i)) + k] = 0;
+  if (lag_.on())
+    for (std::size_t i = 0; i < rotors_.size(); ++i) d->userdata[lag_slot_ + i] = 0;  // ESC at rest
   const BatteryState b = battery_initial_state(battery_);
   d->userdata[battery_slot_] = b.soc;
   d->userdata[battery_slot_ + 1] = 0;
@@ -59,7 +63,9 @@ void Powertrain::step(const mjModel* m, mjData* d, const StepContext&) const {
     // Averaged duty over this step: the first delay_fraction of it still sees the older
     // command (exact for a duty held between DShot frames).
     const int whole = delay_len_ - 2;
-    const double u = (1 - delay_fraction_) * line[whole] + delay_fraction_ * line[whole + 1];
+    double u = (1 - delay_fraction_) * line[whole] + delay_fraction_ * line[whole + 1];
+    // The ESC's throttle filtering acts on the command as it arrives, after the latency.
+    if (lag_.on()) u = lag_.step(d->userdata[lag_slot_ + i], u);
     MotorState state{slot[0]};
     const double omega = d->qvel[rotors_[i].spin_dof];
     const MotorEscOutput out = motor_esc_step(motor_, state, u, v_bus, omega, m->opt.timestep);

@@ -1,11 +1,12 @@
 #pragma once
 // Effects "motor_esc" and "battery": the ESC applies each throttle command after its
-// latency, the averaged BLDC electrics give the shaft torque (written to the rotor's motor
+// latency (and its throttle filtering, esc_lag.h), the averaged BLDC electrics give the shaft torque (written to the rotor's motor
 // actuator ctrl), and the pack's terminal voltage sags with the total current and its
 // state of charge. State (currents, command delay lines, state of charge) is in userdata.
 #include <vector>
 
 #include "physics/battery.h"
+#include "physics/esc_lag.h"
 #include "physics/motor_esc.h"
 #include "physics/rotor_geometry.h"
 #include "sim/effect.h"
@@ -24,6 +25,7 @@ class Powertrain final : public Effect {
 
   const MotorEscParams& motor() const { return motor_; }
   const BatteryParams& battery() const { return battery_; }
+  const EscLag& esc_lag() const { return lag_; }
   double motor_current(const mjData* d, int rotor) const { return d->userdata[rotor_slot(rotor)]; }
   double shaft_torque(const mjData* d, int rotor) const { return d->userdata[rotor_slot(rotor) + 1]; }
   double applied_throttle(const mjData* d, int rotor) const { return d->userdata[rotor_slot(rotor) + 2]; }
@@ -42,6 +44,8 @@ class Powertrain final : public Effect {
   int throttle_slot_, rotor_slot_, battery_slot_;
   int delay_len_;          // commands kept: whole steps of latency + 1
   double delay_fraction_;  // fractional part of the latency in steps
+  EscLag lag_;
+  int lag_slot_ = -1;      // per rotor: the filter's output; reserved only when the lag is on
 };
 
 }  // namespace hongsim
