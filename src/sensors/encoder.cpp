@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 namespace hongsim {
 namespace {
@@ -36,6 +37,8 @@ void EncoderParams::validate() const {
   } else if (!std::isfinite(offset_residual_rad) || std::abs(offset_residual_rad) > kPi) {
     msg << "EncoderParams: offset_residual_rad = " << offset_residual_rad
         << " is out of range; allowed [-pi, pi]";
+  } else if (!std::isfinite(filter_delay_s) || filter_delay_s < 0.0) {
+    msg << "EncoderParams: filter_delay_s = " << filter_delay_s << " is out of range; allowed [0, inf)";
   } else {
     return;
   }
@@ -55,6 +58,32 @@ void Encoder::reset() {
   prev_t_s_ = 0.0;
   pending_ = false;
   pending_reading_ = EncoderReading{};
+  hist_newest_ = -1;
+  hist_count_ = 0;
+}
+
+void Encoder::remember(double angle_rad, double t_s) {
+  hist_newest_ = (hist_newest_ + 1) % kHistory;
+  hist_t_[hist_newest_] = t_s;
+  hist_angle_[hist_newest_] = angle_rad;
+  if (hist_count_ < kHistory) ++hist_count_;
+}
+
+double Encoder::angle_at(double t_s) const {
+  int newer = hist_newest_;
+  for (int n = 1; n < hist_count_; ++n) {
+    const int older = (hist_newest_ - n + kHistory) % kHistory;
+    if (hist_t_[older] <= t_s) {
+      const double span = hist_t_[newer] - hist_t_[older];
+      if (!(span > 0.0)) return hist_angle_[newer];
+      const double w = (t_s - hist_t_[older]) / span;
+      return hist_angle_[older] + w * wrap_pi(hist_angle_[newer] - hist_angle_[older]);
+    }
+    newer = older;
+  }
+  if (hist_count_ < kHistory) return hist_angle_[newer];  // before the first step: at rest there
+  throw std::runtime_error("Encoder: filter_delay_s = " + std::to_string(params_.filter_delay_s) +
+                           " s spans more than " + std::to_string(kHistory) + " physics steps");
 }
 
 std::uint32_t Encoder::quantise(double angle_rad) const {
@@ -72,6 +101,8 @@ double Encoder::latency_s(std::uint32_t count) const {
 
 bool Encoder::update(double true_angle_rad, double t_s, EncoderReading& out) {
   bool ready = false;
+  const bool delayed = params_.filter_delay_s > 0.0;
+  if (delayed) remember(true_angle_rad, t_s);
   // A reading sampled on an earlier step reaches the flight controller.
   if (pending_ && t_s + kTimeTolerance_s >= pending_reading_.t_available_s) {
     out = pending_reading_;
@@ -87,7 +118,9 @@ bool Encoder::update(double true_angle_rad, double t_s, EncoderReading& out) {
     const double t_k_s = static_cast<double>(k) / params_.rate_hz;
 
     double angle_rad = true_angle_rad;
-    if (has_prev_ && t_s > prev_t_s_ && t_k_s > prev_t_s_ && t_k_s < t_s) {
+    if (delayed) {
+      angle_rad = angle_at(t_k_s - params_.filter_delay_s);
+    } else if (has_prev_ && t_s > prev_t_s_ && t_k_s > prev_t_s_ && t_k_s < t_s) {
       const double w = (t_k_s - prev_t_s_) / (t_s - prev_t_s_);
       angle_rad = prev_angle_rad_ + w * wrap_pi(true_angle_rad - prev_angle_rad_);
     }

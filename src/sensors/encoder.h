@@ -8,8 +8,15 @@
 // bits): 0.03–1.0 ms at 910 Hz, i.e. up to ~48° of rotor angle at 135 rev/s, which the
 // mixer's extrapolation must absorb.
 //
+// The chip's slow filter (datasheet SF settings) delays its output: with filter_delay_s > 0
+// the angle sampled at frame k is the magnet's angle filter_delay_s before t_k (a pure
+// delay, the filter's step-response delay), and so is every speed the flight software
+// derives from successive readings; t_sample_s stays t_k, as the flight controller cannot
+// tell. The delay is read from a short history of the angles the encoder was given.
+//
 // Parameters mirror the MJCF <custom> names encoder.* (mjcf/rotor.xml); note the MJCF gives
 // the offset residual in degrees (encoder.offset_residual_deg) and this struct in radians.
+#include <array>
 #include <cstdint>
 
 namespace hongsim {
@@ -19,6 +26,7 @@ struct EncoderParams {
   int bits = 12;                            // resolution
   double offset_residual_rad = 0.5 * 3.14159265358979323846 / 180.0;  // calibration residual
   bool pwm_latency = true;                  // availability at the PWM falling edge
+  double filter_delay_s = 0.0;              // slow-filter delay; 0 = none (exact pass-through)
 
   // Throws std::invalid_argument naming the first out-of-range parameter.
   void validate() const;
@@ -44,10 +52,13 @@ class Encoder {
   // interpolated between this step and the previous one (shortest way round, valid while
   // the rotor turns less than half a revolution per step) — and returns true, filling out,
   // on the first step with t_s ≥ t_available. If a step spans several frames only the
-  // latest is sampled. O(1), no allocation.
+  // latest is sampled. O(1), no allocation; with a filter delay, O(delay/step) and the
+  // delay must span fewer than kHistory steps (else std::runtime_error). Before the first
+  // call the rotor is taken to have rested at its first angle.
   bool update(double true_angle_rad, double t_s, EncoderReading& out);
 
   const EncoderParams& params() const { return params_; }
+  static constexpr int kHistory = 256;  // angles kept for the filter delay (2.5 ms at dt >= 10 us)
 
   // Quantisation and latency as pure functions (for the mixer's compensation and tests).
   std::uint32_t quantise(double angle_rad) const;        // wraps, adds residual, floors
@@ -62,6 +73,11 @@ class Encoder {
   double prev_t_s_ = 0.0;
   bool pending_ = false;
   EncoderReading pending_reading_{};
+  // Filter-delay history (used only when filter_delay_s > 0): a ring of (t, angle).
+  std::array<double, kHistory> hist_t_{}, hist_angle_{};
+  int hist_newest_ = -1, hist_count_ = 0;
+  void remember(double angle_rad, double t_s);
+  double angle_at(double t_s) const;  // interpolated in the history
 };
 
 }  // namespace hongsim

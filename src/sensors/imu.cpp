@@ -29,6 +29,8 @@ void ImuParams::validate() const {
   require("accel_bias_sigma", accel_bias_sigma, false);
   require("gyro_bias_walk", gyro_bias_walk, false);
   require("accel_bias_walk", accel_bias_walk, false);
+  for (double o : gyro_offset_rad_s)
+    if (!std::isfinite(o)) require("gyro_offset_rad_s", o, false);
 }
 
 Imu::Imu(const ImuParams& params, std::uint64_t seed) : params_(params) {
@@ -68,6 +70,8 @@ ImuSample Imu::sample(const double gyro_true[3], const double accel_true[3], dou
   for (int k = 0; k < 3; ++k) {
     gyro_bias_[k] += params_.gyro_bias_walk * sqrt_dt * normal();
     out.w_B_rad_s[k] = gyro_true[k] + gyro_bias_[k] + gyro_white * normal();
+    // Skipped at 0 so "off" is bit-identical (adding +0 would turn a -0 into +0).
+    if (params_.gyro_offset_rad_s[k] != 0.0) out.w_B_rad_s[k] += params_.gyro_offset_rad_s[k];
   }
   for (int k = 0; k < 3; ++k) {
     accel_bias_[k] += params_.accel_bias_walk * sqrt_dt * normal();

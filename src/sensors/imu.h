@@ -1,10 +1,13 @@
 #pragma once
 // IMU model (Pixhawk 4 mini: ICM-20689 primary, BMI055 secondary), sampled at 1 kHz.
 //
-// measured = true + bias + white noise, with
+// measured = true + bias + white noise (+ a constant gyro offset), with
 //   white noise std  = noise_density · sqrt(rate_hz)   (the sample is a 1/rate average),
 //   bias             = turn-on residual ~ N(0, bias_sigma) drawn at reset, then a random
-//                      walk of bias_walk · sqrt(Δt) per sample (Δt = time since the last one).
+//                      walk of bias_walk · sqrt(Δt) per sample (Δt = time since the last one),
+//   gyro offset      = a constant, uncalibrated offset (named effect "gyro_bias",
+//                      imu.gyro_bias_rad_s): unlike the turn-on bias, which gyro_bias()
+//                      reports to the flight software's calibration, nothing knows it.
 // Inputs are MuJoCo's gyro and accelerometer (specific force) sensors in the body frame.
 // Scale factor, misalignment, g-sensitivity, saturation and the sensor's internal low-pass
 // are not modelled.
@@ -33,6 +36,7 @@ struct ImuParams {
   double accel_bias_sigma = 0.02;         // m/s², turn-on
   double gyro_bias_walk = 3.9e-5;         // rad/s/√s
   double accel_bias_walk = 6.0e-3;        // m/s²/√s
+  double gyro_offset_rad_s[3] = {0, 0, 0};  // constant, uncalibrated; 0 = off
 
   // Throws std::invalid_argument naming the first out-of-range parameter.
   void validate() const;

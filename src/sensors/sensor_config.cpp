@@ -1,6 +1,7 @@
 #include "sensors/sensor_config.h"
 
 #include <cmath>
+#include <vector>
 
 #include "sim/params.h"
 
@@ -12,6 +13,7 @@ EncoderParams encoder_params_from_model(const mjModel* m) {
   p.bits = static_cast<int>(param(m, "encoder.bits"));
   p.offset_residual_rad = param(m, "encoder.offset_residual_deg") * M_PI / 180;
   p.pwm_latency = param(m, "encoder.pwm_latency") != 0;
+  p.filter_delay_s = param(m, "encoder.filter_delay_s");
   p.validate();
   return p;
 }
@@ -25,6 +27,8 @@ ImuParams imu_params_from_model(const mjModel* m) {
   p.accel_bias_sigma = param(m, "imu.accel_bias_sigma");
   p.gyro_bias_walk = param(m, "imu.gyro_bias_walk");
   p.accel_bias_walk = param(m, "imu.accel_bias_walk");
+  const std::vector<double> offset = param_vector(m, "imu.gyro_bias_rad_s");
+  for (int k = 0; k < 3; ++k) p.gyro_offset_rad_s[k] = offset.at(k);
   p.validate();
   return p;
 }
