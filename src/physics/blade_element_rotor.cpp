@@ -60,6 +60,16 @@ BladeElementRotor::BladeElementRotor(const mjModel* m, StateLayout& layout)
     const double chord = c0 + (c1 - c0) * (r - r0) / (radius_ - r0);
     elements_.push_back({r - e, r, chord * dr, std::atan2(pitch, 2 * M_PI * r) + offset});
   }
+  lift_factor_.assign(rotors_.size(), 1.0);
+  if (has_param(m, "rotor_thrust_loss.fraction")) {
+    const std::vector<double> loss = param_vector(m, "rotor_thrust_loss.fraction");
+    for (std::size_t i = 0; i < rotors_.size(); ++i) {
+      if (i >= loss.size())
+        throw std::runtime_error("rotor_thrust_loss.fraction has " + std::to_string(loss.size()) +
+                                 " values but the model has " + std::to_string(rotors_.size()) + " rotors");
+      lift_factor_[i] = 1.0 - loss[i];
+    }
+  }
   const bool tip_loss_on = param(m, "blade_element.tip_loss") != 0;
   tip_loss_table_.resize(n * kTipLossSamples);
   for (int k = 0; k < n; ++k)
@@ -96,6 +106,7 @@ void BladeElementRotor::step(const mjModel* m, mjData* d, const StepContext& ctx
   for (std::size_t ir = 0; ir < rotors_.size(); ++ir) {
     const RotorRef& rotor = rotors_[ir];
     const double s = rotor.spin_sign;
+    const double lift_factor = lift_factor_[ir];
     const double omega = d->qvel[rotor.spin_dof];  // positive in the rotor's drive direction
 
     double R_WR[9], p_WR[3];
@@ -156,7 +167,7 @@ void BladeElementRotor::step(const mjModel* m, mjData* d, const StepContext& ctx
         if (alpha > M_PI) alpha -= 2 * M_PI;
         if (alpha < -M_PI) alpha += 2 * M_PI;
         const LiftDrag ld = polar_(alpha);
-        const double cl = ld.cl * tip_loss(k, lambda_tip);
+        const double cl = ld.cl * tip_loss(k, lambda_tip) * lift_factor;
         // Lift along s*(0, uz, -uy)/|u|, drag along (0, uy, uz)/|u|.
         const double h = 0.5 * rho_ * speed * el.chord_dr;
         const double fy = h * (cl * s * uz + ld.cd * uy);

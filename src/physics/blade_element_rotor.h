@@ -8,6 +8,10 @@
 // pitch (helical twist + collective offset) minus the inflow angle, measured in the blade's
 // own (hinge-rotated) frame; lift and drag from the polar are applied at the element points.
 // So the cyclic moment of a torque-modulated rotor emerges from the hinge dynamics.
+//
+// Named effect "rotor_thrust_loss" (damaged, chipped blades): the section lift of every
+// element of rotor i is scaled by (1 - fraction[i]); profile drag is kept. At fraction 0
+// the factor is exactly 1. Parameter in mjcf/rotor.xml; absent from a model = 0.
 #include <mujoco/mujoco.h>
 
 #include <vector>
@@ -62,6 +66,7 @@ class BladeElementRotor final : public Effect {
   std::vector<Element> elements_;
   std::vector<double> tip_loss_table_;  // [element][lambda sample]
   AirfoilPolarTable polar_;
+  std::vector<double> lift_factor_;  // per rotor: 1 - rotor_thrust_loss.fraction
   double rho_, radius_;
   bool aero_on_, inflow_on_, ground_on_;
   InflowModel inflow_model_;
