@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "fsw/frames.h"
+#include "physics/mass_error.h"
 #include "physics/powertrain.h"
 #include "physics/rotor_geometry.h"
 #include "sensors/sensor_config.h"
@@ -58,7 +59,9 @@ FlightSoftware::FlightSoftware(const Simulation& sim, const FlightSoftwareConfig
       rate_timer_(config.rate_loop_hz) {
   const mjModel* m = sim.model();
   airframe_body_ = require_id(m, mjOBJ_BODY, "airframe");
-  mass_ = m->body_subtreemass[airframe_body_];
+  // The mass the flight software was configured with: a payload the model adds as
+  // mass_error (physics/mass_error.h) is unknown to it, like com_offset.
+  mass_ = m->body_subtreemass[airframe_body_] - mass_error_kg(m);
   inertia_B_ = vehicle_inertia_B(m, airframe_body_);
   position_.set_vehicle(mass_);
   rates_.set_inertia(inertia_B_);

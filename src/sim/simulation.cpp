@@ -6,9 +6,12 @@
 #include <stdexcept>
 
 #include "physics/blade_element_rotor.h"
+#include "physics/blade_hinge_friction.h"
+#include "physics/blade_mass_imbalance.h"
 #include "physics/body_aero.h"
 #include "physics/com_offset.h"
 #include "physics/ground_pitch_disturbance.h"
+#include "physics/mass_error.h"
 #include "physics/powertrain.h"
 #include "physics/rotor_geometry.h"
 #include "physics/servo_effect.h"
@@ -20,8 +23,19 @@ namespace hongsim {
 
 Simulation::Simulation(ModelPtr model, std::string name)
     : model_(std::move(model)), name_(std::move(name)) {
-  const bool mass_changed = apply_com_offset(model_.get());
+  // Changes to the compiled model (overlays have set their parameters): the airframe's
+  // centre of mass, then the payload at the centre of mass that results, then rotor 1's blade
+  // mass; one mj_setConst below covers all of them.
+  bool mass_changed = apply_com_offset(model_.get());
+  mass_changed = apply_mass_error(model_.get()) || mass_changed;
+  mass_changed = apply_blade_mass_imbalance(model_.get()) || mass_changed;
+  apply_blade_hinge_friction(model_.get());
   const mjModel* m = model_.get();
+  if (has_param(m, "wind.steady_m_s")) {
+    const std::vector<double> v = param_vector(m, "wind.steady_m_s");
+    steady_wind_ = SteadyWind({v.at(0), v.at(1), v.at(2)}, &still_air_);
+  }
+  set_wind(nullptr);
   n_rotors_ = static_cast<int>(find_rotors(m).size());
   throttle_slot_ = layout_.reserve("input.throttle", n_rotors_);
   if (n_rotors_ > 0) {
@@ -86,6 +100,12 @@ void Simulation::apply_effects() {
   mju_zero(d->xfrc_applied, 6 * model_->nbody);
   if (!effects_on_) return;
   for (const auto& e : effects_) e->step(model_.get(), d, ctx_);
+}
+
+void Simulation::set_wind(const WindField* wind) {
+  const WindField* base = wind ? wind : &still_air_;
+  steady_wind_.set_base(base);
+  ctx_.wind = steady_wind_.on() ? &steady_wind_ : base;
 }
 
 void Simulation::set_acc_sensor_rate(double rate_hz) {

@@ -15,6 +15,7 @@
 #include "sim/environment.h"
 #include "sim/model.h"
 #include "sim/state_layout.h"
+#include "sim/steady_wind.h"
 #include "sim/wrench_fold.h"
 
 namespace hongsim {
@@ -56,7 +57,10 @@ class Simulation {
   // and mj_step, used outside the step loop, still evaluate them.)
   void set_acc_sensor_rate(double rate_hz);
 
-  void set_wind(const WindField* wind) { ctx_.wind = wind ? wind : &still_air_; }
+  // The host's wind field (null: still air), plus the model's steady wind (wind.steady_m_s,
+  // sim/steady_wind.h) if that is non-zero. wind() is what the aerodynamic effects query.
+  void set_wind(const WindField* wind);
+  const WindField& wind() const { return *ctx_.wind; }
   int n_rotors() const { return n_rotors_; }
   void set_throttle(int rotor, double u) { data_->userdata[throttle_slot_ + rotor] = u; }
   double throttle(int rotor) const { return data_->userdata[throttle_slot_ + rotor]; }
@@ -92,6 +96,7 @@ class Simulation {
   const Powertrain* powertrain_ = nullptr;
   const ServoEffect* servos_ = nullptr;
   UniformWind still_air_;
+  SteadyWind steady_wind_{{0, 0, 0}, &still_air_};
   StepContext ctx_{&still_air_};
   int n_rotors_ = 0;
   int throttle_slot_ = 0;
