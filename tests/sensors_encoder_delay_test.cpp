@@ -82,7 +82,7 @@ TEST(SensorsEncoderDelay, ZeroDelayIsThePlainEncoder) {
   }
 }
 
-TEST(SensorsEncoderDelay, DelayLongerThanItsHistoryIsAnError) {
+TEST(SensorsEncoderDelay, DelayBeyondItsHistoryIsAnError) {
   Encoder enc(with_delay(2.5e-3));
   EncoderReading r;
   const double dt = 1e-6;  // 2500 steps of delay, more than the history keeps
