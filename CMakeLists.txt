@@ -18,21 +18,22 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Ceres REQUIRED)  # gap workflow: simulator-in-the-loop fits (libceres-dev)
 
 # Flight-software plugins (shared libraries loaded by name); sets HONGSIM_PLUGIN_DIR.
 add_subdirectory(plugins)
 
-# The library: one folder per architectural layer (sim, physics, sensors, fsw, stand, bench, io).
+# The library: one folder per architectural layer (sim, physics, sensors, fsw, stand, bench, io, gap).
 file(GLOB_RECURSE HONGSIM_LIB_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/sim/*.cpp ${CMAKE_SOURCE_DIR}/src/physics/*.cpp
   ${CMAKE_SOURCE_DIR}/src/sensors/*.cpp ${CMAKE_SOURCE_DIR}/src/fsw/*.cpp
   ${CMAKE_SOURCE_DIR}/src/stand/*.cpp ${CMAKE_SOURCE_DIR}/src/bench/*.cpp
   ${CMAKE_SOURCE_DIR}/src/io/*.cpp ${CMAKE_SOURCE_DIR}/src/render/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/experiments/*.cpp)
+  ${CMAKE_SOURCE_DIR}/src/experiments/*.cpp ${CMAKE_SOURCE_DIR}/src/gap/*.cpp)
 add_library(hongsim_core STATIC ${HONGSIM_LIB_SOURCES})
 target_include_directories(hongsim_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(hongsim_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp
-  nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS})
+  nlohmann_json::nlohmann_json Threads::Threads Ceres::ceres ${CMAKE_DL_LIBS})
 target_compile_definitions(hongsim_core PUBLIC
   HONGSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HONGSIM_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(hongsim_core PRIVATE HONGSIM_PLUGIN_DIR="${HONGSIM_PLUGIN_DIR}")

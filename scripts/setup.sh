@@ -13,6 +13,7 @@ PACKAGES=(
   libosmesa6-dev ffmpeg             # off-screen rendering and video
   libpng-dev                        # PNG stills (strobe, posters)
   gnuplot-nox                       # PNG plots (pngcairo terminal)
+  libceres-dev                      # gap workflow: nonlinear least squares and covariances
 )
 
 missing=()

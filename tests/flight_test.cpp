@@ -148,8 +148,8 @@ TEST(Scenario, EstimatorNoiseIsAScenarioChoiceWithCheckedKeys) {
 TEST(Scenario, SetReachesEffectParametersWhoseNamesHoldDots) {
   const Scenario s = load_scenario(scenario_file("hover_sea.yaml"),
                                    {"effects.wing_aero.wing.post_stall=1", "effects.elevon_ground_effect.h0=0.6"});
-  EXPECT_EQ(s.effects.at("wing_aero").at("wing.post_stall"), 1.0);
-  EXPECT_EQ(s.effects.at("elevon_ground_effect").at("h0"), 0.6);
+  EXPECT_EQ(s.effects.at("wing_aero").at("wing.post_stall"), std::vector<double>{1.0});
+  EXPECT_EQ(s.effects.at("elevon_ground_effect").at("h0"), std::vector<double>{0.6});
 }
 
 TEST(Scenario, UnknownControllerParameterIsAnError) {

@@ -217,7 +217,16 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
     MapReader effects(r.get("effects"), f, "effects");
     for (const auto& kv : r.get("effects")) {
       const std::string name = kv.first.as<std::string>();
-      s.effects[name] = number_map(effects, name);
+      MapReader params(effects.get(name), f, "effects." + name);
+      for (const auto& p : kv.second) {
+        const std::string key = p.first.as<std::string>();
+        try {
+          s.effects[name][key] = overlay_values(params.get(key), "effects." + name + "." + key);
+        } catch (const std::runtime_error& e) {
+          params.fail(p.second, e.what());
+        }
+      }
+      params.finish();
     }
     effects.finish();
   }

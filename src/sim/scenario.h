@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fsw/state_estimator.h"
+#include "sim/model_overlay.h"
 
 namespace hongsim {
 
@@ -63,7 +64,7 @@ struct Scenario {
   std::string name, experiment;
   std::filesystem::path model;                 // resolved path
   std::vector<std::filesystem::path> overlays; // resolved paths
-  std::map<std::string, std::map<std::string, double>> effects;  // inline overlay
+  EffectOverlay effects;                       // inline overlay
   std::string actuation = "sea";               // mixer plugin name
   std::map<std::string, double> mixer;         // plugin config overrides
   // `hongsim stand` output (stand.json): its K_a and gamma0 at the throttle nearest hover

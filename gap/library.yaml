@@ -1,0 +1,127 @@
+# The gap workflow's effect library (issue 12, DESIGN §9): the candidate missing effects
+# `hongsim gap` can name. Each entry is a real, switchable, parameterised piece of the
+# simulator; its `parameters` are <custom> parameters of the model (src/sim/params.cpp), set
+# through a model overlay. Per parameter:
+#   key      <effect>.<parameter>, as in a model overlay
+#   absent   the value that means "not there": the bundled model's value where the model
+#            already carries the effect at a nominal value, else the value that switches it off
+#   range    the physically plausible values, for every component (the fit is bounded by it,
+#            `gap-eval` draws hidden values from it)
+#   fit      false: held at the model's value, written to the overlay but not fitted
+# `experiments`: scenarios (under scenarios/) that excite the effect, the first one being
+# where `gap-eval` hides it. `separates`: why these experiments tell it from its neighbours.
+entries:
+  - name: esc_lag
+    description: first-order lag of the ESC between the throttle command and the applied voltage (firmware throttle filtering)
+    source: BLHeli_32 / AM32 throttle smoothing and PX4 THR_MDL_FAC-era ESCs, time constants of 5-50 ms reported on hobby ESCs; 0-60 ms (issue 12)
+    parameters:
+      - {key: esc_lag.tau_s, absent: 0, range: [0, 0.06]}
+    experiments: [gap/ident_hover_sea.yaml, gap/ident_hover_cea.yaml]
+    separates: the climb step's thrust response (U vs rotor_speed) lags; a slow servo only moves the elevons
+
+  - name: encoder_delay
+    description: extra delay of the rotor-angle reading (AS5600 slow filter), which shifts the cyclic's phase by omega times the delay
+    source: AS5600 datasheet (ams, rev 1-06), slow-filter settings SF = 16x/8x/4x/2x with step response 2.2/1.1/0.55/0.286 ms; 0-2.5 ms
+    parameters:
+      - {key: encoder.filter_delay_s, absent: 0, range: [0, 0.0025]}
+    experiments: [gap/ident_hover_sea.yaml]
+    separates: the phase error grows with rotor speed (the climb) where a fixed offset does not
+
+  - name: encoder_offset
+    description: residual encoder mounting offset after calibration, which rotates the cyclic moment's axis
+    source: PULSAR calibration of the AS5600 zero on a 6-axis stand; a residual of a few degrees (12-bit quantisation 0.09 deg, magnet placement); -10..10 deg catalogue, bundled 0.5 deg
+    parameters:
+      - {key: encoder.offset_residual_deg, absent: 0.5, range: [-8, 8]}
+    experiments: [gap/ident_hover_sea.yaml]
+    separates: the moment axis turns by the same angle at every rotor speed
+
+  - name: com_offset
+    description: centre of mass away from the body origin (payload placement, battery position)
+    source: +-2 cm is a battery shifted by half its length on a 2.25 kg airframe; bundled -2 mm along x (docs/airframe.md)
+    parameters:
+      - {key: com_offset.offset_B_m, absent: [-0.002, 0, 0], range: [-0.02, 0.02]}
+    experiments: [gap/ident_hover_sea.yaml, gap/ident_hover_cea.yaml]
+    separates: a constant trim moment in hover proportional to thrust; a gyro bias shows in the rate channels instead
+
+  - name: hinge_friction
+    description: blade-hinge bearing friction, which resists the lead-lag motion the cyclic moment comes from
+    source: ball + thrust bearings mu ~ 0.0015 (bundled 1.5e-3 N m); a plain bushing or a tight grip 5-10x more; 0-0.02 N m
+    parameters:
+      - {key: blade_hinge.frictionloss_nm, absent: 0.0015, range: [0, 0.02]}
+    experiments: [gap/ident_hover_sea.yaml]
+    separates: only the SEA pitch authority changes; the CEA flight is blind to it
+
+  - name: blade_mass_imbalance
+    description: one blade heavier than the other (rotor 1), a once-per-revolution vibration
+    source: a chipped tip or a lost balance patch on 9-13 g blades; 0-4 g
+    parameters:
+      - {key: blade_mass_imbalance.delta_kg, absent: 0, range: [0, 0.004]}
+    experiments: [gap/ident_hover_sea.yaml, gap/ident_hover_cea.yaml]
+    separates: vibration level in the accelerometer at rotor 1's speed; nothing in the trim
+
+  - name: rotor_thrust_loss
+    description: damaged or chipped blades, the lift of one rotor's blades scaled down
+    source: NTNU hinged-rotor tests lose 10-19 % thrust at high amplitude; a chipped tip a few to 20 %; 0-0.3 per rotor
+    parameters:
+      - {key: rotor_thrust_loss.fraction, absent: [0, 0], range: [0, 0.3]}
+    experiments: [gap/ident_hover_sea.yaml, gap/ident_hover_cea.yaml]
+    separates: the two rotors' throttles split (roll trim) and the weak rotor's speed rises for its thrust
+
+  - name: battery_resistance
+    description: internal resistance of an aged pack, which sags the voltage under load
+    source: 6S 2600 mAh new ~20-40 mOhm (bundled 0.04), aged 2-4x; 0.02-0.2 Ohm
+    parameters:
+      - {key: battery.internal_resistance_ohm, absent: 0.04, range: [0.02, 0.2]}
+    experiments: [gap/ident_hover_sea.yaml, gap/ident_hover_cea.yaml]
+    separates: battery_v falls with battery_a; a mass error raises battery_a without the extra sag
+
+  - name: elevon_ground_effect
+    description: loss of elevon authority near the ground, where the floor stops the slipstream under the elevons (the paper's take-off story)
+    source: paper SI/SIV-A after Baker et al. 1970; k = 1 by no-penetration, h0 ~ 0.87 D from impingement-zone thickness (Beltaos & Rajaratnam 1974); mjcf/airframe_aero.xml
+    parameters:
+      - {key: elevon_ground_effect.k, absent: 0, range: [0, 1]}
+      # held: on a take-off k and h0 move the same pitch error (the loss is only felt below
+      # ~1 D); k is the one the take-off identifies
+      - {key: elevon_ground_effect.h0, absent: 0.87, range: [0.3, 1.5], fit: false}
+    experiments: [takeoff_att_cea_ground.yaml, takeoff_att_cea_pedestal.yaml]
+    separates: the pitch error is there on the floor and gone on the pedestal and in the air
+
+  - name: servo_rate_limit
+    description: a slower elevon servo than assumed
+    source: KST DS215MG 0.06 s/60 deg at 8.4 V = 1000 deg/s (bundled 750 deg/s under load); worn or under-volted 150-750 deg/s
+    parameters:
+      - {key: servo.rate_limit_deg_s, absent: 750, range: [150, 750]}
+    experiments: [gap/ident_hover_cea.yaml]
+    separates: the elevon channels lag only on fast commands (the steps); a backlash acts on every reversal
+
+  - name: servo_backlash
+    description: play in the elevon linkage (a deadband in the servo's response)
+    source: KST DS215MG deadband 1 us ~ 0.1 deg (bundled); worn clevises and horn 0.5-3 deg
+    parameters:
+      - {key: servo.deadband_deg, absent: 0.1, range: [0.1, 3.0]}
+    experiments: [gap/ident_hover_cea.yaml]
+    separates: a limit cycle in yaw/pitch at small commands; a rate limit acts on large ones
+
+  - name: gyro_bias
+    description: uncalibrated gyro offset, in addition to the IMU's random turn-on bias
+    source: ICM-20689 / BMI055 (Pixhawk 4 mini) zero-rate offset +-1..3 deg/s uncalibrated, i.e. up to 0.05 rad/s
+    parameters:
+      - {key: imu.gyro_bias_rad_s, absent: [0, 0, 0], range: [-0.05, 0.05]}
+    experiments: [gap/ident_hover_sea.yaml, gap/ident_hover_cea.yaml]
+    separates: the logged rates are offset while the attitude holds; a CG offset moves the moment demand instead
+
+  - name: steady_wind
+    description: a constant wind the experiment did not record (world frame)
+    source: indoor drafts and outdoor light air; 0-3 m/s per axis for a hover test
+    parameters:
+      - {key: wind.steady_m_s, absent: [0, 0, 0], range: [-3, 3]}
+    experiments: [gap/ident_hover_sea.yaml, gap/ident_hover_cea.yaml]
+    separates: the tilt into the wind turns with the world frame, not the body; drag grows with airspeed
+
+  - name: mass_error
+    description: payload heavier than the model, added at the centre of mass
+    source: cables, mounts and a heavier LiDAR bracket; 0-0.4 kg on 2.25 kg (catalogue to 1 kg)
+    parameters:
+      - {key: mass_error.delta_kg, absent: 0, range: [0, 0.4]}
+    experiments: [gap/ident_hover_sea.yaml, gap/ident_hover_cea.yaml]
+    separates: the hover throttle and current rise on both rotors alike; no trim moment

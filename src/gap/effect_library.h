@@ -1,0 +1,46 @@
+#pragma once
+// The gap workflow's effect library (gap/library.yaml): the candidate missing effects, each a
+// switchable, parameterised part of the simulator with the value that means "absent", a
+// physical range, a source and the experiments that excite it.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "sim/model_overlay.h"
+
+namespace hongsim::gap {
+
+struct LibraryParameter {
+  std::string key;             // "<effect>.<parameter>"
+  std::vector<double> absent;  // one value per component
+  double lo = 0, hi = 0;       // physical range of every component
+  bool fit = true;             // false: held at the model's value
+  int size() const { return static_cast<int>(absent.size()); }
+};
+
+struct LibraryEntry {
+  std::string name, description, source, separates;
+  std::vector<LibraryParameter> parameters;
+  std::vector<std::string> experiments;  // scenario files, relative to scenarios/
+  int fitted_size() const;               // components of the fitted parameters
+};
+
+struct EffectLibrary {
+  std::filesystem::path file;
+  std::vector<LibraryEntry> entries;
+  const LibraryEntry& entry(const std::string& name) const;  // throws naming the library
+};
+
+// The bundled library (gap/library.yaml in the source tree).
+std::filesystem::path bundled_library_path();
+// Reads and checks a library: every key must be in the parameter catalogue with a range that
+// lies inside the catalogue's, absent values inside the range, names unique.
+EffectLibrary load_library(const std::filesystem::path& file);
+
+// An overlay setting the fitted components of `entry` to `values` (fitted_size() numbers, in
+// parameter order) and its held parameters to `held` (the model's values; see below).
+EffectOverlay entry_overlay(const LibraryEntry& entry, const std::vector<double>& values);
+// The entry's absent values for its fitted components, in the same order.
+std::vector<double> absent_values(const LibraryEntry& entry);
+
+}  // namespace hongsim::gap

@@ -1,0 +1,580 @@
+#include "gap/gap_workflow.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <sstream>
+
+#include "gap/channels.h"
+#include "gap/effect_library.h"
+#include "gap/fit.h"
+#include "gap/gap_report.h"
+#include "gap/localise.h"
+#include "gap/measured_log.h"
+#include "gap/replay.h"
+#include "gap/statistics.h"
+#include "io/json_file.h"
+#include "sim/metrics.h"
+#include "sim/model.h"
+#include "sim/params.h"
+#include "sim/progress.h"
+#include "sim/scenario.h"
+#include "stand/parallel_jobs.h"
+
+namespace hongsim::gap {
+namespace {
+
+constexpr int kNullSeeds = 3;        // replays of the nominal model for the noise floor
+constexpr double kBlock_s = 1.0;     // bootstrap block and localisation window length
+constexpr int kScanPoints = 5;       // coarse scan of a scalar effect's range before its fit
+
+// One fitted component of a library entry.
+struct Component {
+  int entry;
+  std::string key;   // parameter name
+  int index;         // component within the parameter
+  double lo, hi, baseline;
+  std::string label() const { return key + (index >= 0 ? "[" + std::to_string(index) + "]" : ""); }
+};
+
+std::vector<Component> components(const EffectLibrary& lib, const mjModel* m) {
+  std::vector<Component> out;
+  for (int e = 0; e < static_cast<int>(lib.entries.size()); ++e)
+    for (const auto& p : lib.entries[e].parameters) {
+      if (!p.fit) continue;
+      if (!has_param(m, p.key))
+        throw std::runtime_error(lib.file.string() + ": entry '" + lib.entries[e].name + "': the model has no parameter '" +
+                                 p.key + "'");
+      const auto v = param_vector(m, p.key);
+      for (int i = 0; i < p.size(); ++i)
+        out.push_back({e, p.key, p.size() > 1 ? i : -1, p.lo, p.hi, v.at(i)});
+    }
+  return out;
+}
+
+// Overlay setting the components of the entries in `use` to `theta` (others at baseline).
+EffectOverlay overlay_for(const std::vector<Component>& comps, const std::vector<int>& use, const std::vector<double>& theta) {
+  std::map<std::string, std::vector<double>> values;
+  for (const auto& c : comps) {
+    auto& v = values[c.key];
+    v.resize(std::max<std::size_t>(v.size(), c.index < 0 ? 1 : c.index + 1));
+    v[c.index < 0 ? 0 : c.index] = c.baseline;
+  }
+  std::map<std::string, bool> touched;
+  for (std::size_t k = 0; k < use.size(); ++k) {
+    const Component& c = comps[use[k]];
+    values[c.key][c.index < 0 ? 0 : c.index] = theta[k];
+    touched[c.key] = true;
+  }
+  EffectOverlay o;
+  for (const auto& [key, v] : values) {
+    if (!touched.count(key)) continue;
+    const auto [effect, param] = split_param_name(key);
+    o[effect][param] = v;
+  }
+  return o;
+}
+
+struct ChannelStats {
+  double scale = 0;       // normalisation: the rms of a model-vs-model difference
+  double n_eff = 1;       // effective samples of the null difference (train rows)
+  double weight = 1;      // sqrt(n_eff / rows): each channel counts its effective samples
+  bool active = false;
+};
+
+double mean_square(const Eigen::Ref<const Eigen::VectorXd>& v) { return v.size() ? v.squaredNorm() / v.size() : 0; }
+
+// Rows of `m` where mask is true.
+Eigen::MatrixXd rows_where(const Eigen::MatrixXd& m, const std::vector<bool>& mask) {
+  const long n = std::count(mask.begin(), mask.end(), true);
+  Eigen::MatrixXd out(n, m.cols());
+  long k = 0;
+  for (Eigen::Index r = 0; r < m.rows(); ++r)
+    if (mask[r]) out.row(k++) = m.row(r);
+  return out;
+}
+
+// Stacks the active channels' columns of a (rows x channels) matrix, each divided by its scale
+// and weighted (gap/selection.h).
+Eigen::VectorXd stack(const Eigen::MatrixXd& m, const std::vector<ChannelStats>& st) {
+  std::vector<double> v;
+  for (std::size_t c = 0; c < st.size(); ++c)
+    if (st[c].active)
+      for (Eigen::Index r = 0; r < m.rows(); ++r) v.push_back(m(r, c) * st[c].weight / st[c].scale);
+  return Eigen::Map<Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+// Per channel mean square of the normalised residual; E = the excess over the floor (1), averaged
+// over channels with their effective samples as weights: the single number the shrink is in.
+struct Gap {
+  std::map<std::string, double> ms;     // normalised mean square per channel
+  std::map<std::string, double> rms;    // physical units
+  double excess = 0;
+};
+Gap gap_of(const Eigen::MatrixXd& resid, const std::vector<ChannelStats>& st) {
+  Gap g;
+  const auto& ch = residual_channels();
+  double weights = 0;
+  for (std::size_t c = 0; c < st.size(); ++c) {
+    if (!st[c].active) continue;
+    const double ms = mean_square(resid.col(c)) / (st[c].scale * st[c].scale);
+    g.ms[ch[c].name] = ms;
+    g.rms[ch[c].name] = std::sqrt(mean_square(resid.col(c)));
+    g.excess += st[c].n_eff * std::max(0.0, ms - 1);
+    weights += st[c].n_eff;
+  }
+  if (weights > 0) g.excess /= weights;
+  return g;
+}
+
+nlohmann::json metrics_json(const io::FlightLog& log, const Scenario& s) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& m : compute_metrics(log, s.metrics)) j[m.id] = std::isnan(m.value) ? nlohmann::json() : nlohmann::json(m.value);
+  return j;
+}
+
+}  // namespace
+
+GapResult run_gap(const GapOptions& o) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  if (o.out_dir.empty()) throw std::runtime_error("gap: no output directory");
+  const Scenario scenario = load_scenario(o.scenario, o.sets);
+  EffectLibrary lib = load_library(o.library.empty() ? bundled_library_path() : o.library);
+  if (!o.entries.empty()) {
+    std::vector<LibraryEntry> kept;
+    for (const auto& name : o.entries) kept.push_back(lib.entry(name));
+    lib.entries = kept;
+  }
+  EffectOverlay model_overlay;
+  for (const auto& f : o.model_overlays) model_overlay = merge_overlays(model_overlay, read_overlay_file(f));
+  Scenario nominal = scenario;
+  nominal.effects = merge_overlays(scenario.effects, model_overlay);
+
+  const io::FlightLog measured = read_measured_log(o.measured, scenario.duration_s);
+  const bool have_holdout = !o.holdout.empty();
+  io::FlightLog holdout;
+  if (have_holdout) holdout = read_measured_log(o.holdout, scenario.duration_s);
+  std::filesystem::create_directories(o.out_dir);
+  const std::filesystem::path work = o.out_dir / "replays";
+
+  // The nominal model's values of every library parameter: the baselines.
+  std::vector<Component> comps;
+  {
+    ModelPtr m = load_model(nominal.model);
+    for (const auto& ov : nominal.overlays) apply_overlay_file(m.get(), ov);
+    apply_overlay(m.get(), nominal.effects, "nominal model");
+    comps = components(lib, m.get());
+  }
+  const int P = static_cast<int>(comps.size());
+  std::vector<double> delta(P);
+  for (int k = 0; k < P; ++k) {
+    const Component& c = comps[k];
+    const double up = c.hi - c.baseline, down = c.baseline - c.lo;
+    delta[k] = up >= down ? 0.5 * up : -0.5 * down;
+  }
+
+  const std::vector<double> grid = comparison_grid(measured, 0.0, o.grid_rate_hz);
+  const Eigen::MatrixXd y_meas = channel_matrix(measured, grid);
+  std::vector<bool> train(grid.size(), true);
+  if (!have_holdout) {
+    const double cut = grid.front() + (1 - o.holdout_fraction) * (grid.back() - grid.front());
+    for (std::size_t r = 0; r < grid.size(); ++r) train[r] = grid[r] < cut;
+  }
+  std::vector<bool> test(grid.size());
+  for (std::size_t r = 0; r < grid.size(); ++r) test[r] = !train[r];
+
+  // 1. Compare: nominal replays (noise floor) and the sensitivity replays, all in parallel.
+  const int n_runs = kNullSeeds + P;
+  std::vector<Eigen::MatrixXd> y(n_runs);
+  std::vector<std::string> run_error(n_runs);
+  io::FlightLog nominal_log;
+  Progress progress("hongsim gap: replays (nominal, floor, sensitivities)", n_runs, o.quiet);
+  run_parallel(n_runs, o.threads, [&](int i) {
+    const std::uint64_t seed = o.model_seed + (i < kNullSeeds ? i : 0);
+    EffectOverlay extra;
+    if (i >= kNullSeeds) {
+      const int k = i - kNullSeeds;
+      extra = overlay_for(comps, {k}, {comps[k].baseline + delta[k]});
+    }
+    try {
+      const io::FlightLog log = replay(nominal, extra, seed, work / std::to_string(i));
+      y[i] = channel_matrix(log, grid);
+      if (i == 0) nominal_log = log;
+    } catch (const std::exception& e) {
+      if (i < kNullSeeds) throw;
+      run_error[i] = e.what();
+    }
+    progress.advance();
+  });
+
+  // Noise floor per channel from the model-vs-model differences.
+  const auto& ch = residual_channels();
+  const int C = static_cast<int>(ch.size());
+  std::vector<ChannelStats> st(C);
+  std::vector<Eigen::MatrixXd> null_diffs;
+  for (int a = 0; a < kNullSeeds; ++a)
+    for (int b = a + 1; b < kNullSeeds; ++b) null_diffs.push_back(rows_where(channel_residual(y[a], y[b]), train));
+  for (int c = 0; c < C; ++c) {
+    double ms = 0, ne = 0;
+    for (const auto& d : null_diffs) { ms += mean_square(d.col(c)); ne += effective_samples(d.col(c)); }
+    ms /= null_diffs.size();
+    ne /= null_diffs.size();
+    const double level = std::sqrt(mean_square(y_meas.col(c)));
+    st[c].scale = std::sqrt(ms);
+    st[c].n_eff = ne;
+    // A channel the model reproduces exactly (a signal without noise) or that is identically
+    // zero (A1 under CEA) cannot be judged against a floor.
+    st[c].active = st[c].scale > 1e-9 * std::max(level, 1e-300) && st[c].scale > 0;
+  }
+  std::vector<int> active;
+  for (int c = 0; c < C; ++c)
+    if (st[c].active) active.push_back(c);
+  if (active.empty()) throw std::runtime_error("gap: no channel has a measurable noise floor");
+
+  // Normalised null differences: effective channel count and samples of the whole stack.
+  Eigen::MatrixXd null_norm(null_diffs[0].rows(), active.size());
+  for (std::size_t j = 0; j < active.size(); ++j) null_norm.col(j) = null_diffs[0].col(active[j]) / st[active[j]].scale;
+  const double m_eff = effective_channels(null_norm);
+  const double train_rows = static_cast<double>(null_diffs[0].rows());
+  double floor_ss = 0;
+  for (int c : active) {
+    st[c].weight = std::sqrt(st[c].n_eff / train_rows);
+    floor_ss += st[c].n_eff;
+  }
+  const double kappa = active.size() / m_eff;
+  const double n_eff_stack = floor_ss / kappa;
+
+  const Eigen::MatrixXd resid0 = channel_residual(y_meas, y[0]);
+  const Eigen::MatrixXd resid0_train = rows_where(resid0, train);
+  const Eigen::VectorXd r0 = stack(resid0_train, st);
+  const double n_rows = static_cast<double>(r0.size());
+  const double ms0 = r0.squaredNorm() / floor_ss;  // 1 where the model is right
+  // The floor's own degrees of freedom: every null pair counts.
+  const double n_eff_floor = n_eff_stack * null_diffs.size();
+  const double p_overall0 = f_test_p(ms0, n_eff_stack, n_eff_floor);
+
+  // Per-channel significance (Bonferroni over the active channels) and whiteness.
+  const double alpha = o.selection.alpha;
+  nlohmann::json channels_json = nlohmann::json::array();
+  std::vector<int> significant;
+  for (int c : active) {
+    const Eigen::VectorXd rc = resid0_train.col(c) / st[c].scale;
+    const double ms = mean_square(rc);
+    const double p = f_test_p(ms, st[c].n_eff, st[c].n_eff * null_diffs.size());
+    const WhitenessTest lb = ljung_box(rc, 20);
+    const bool sig = p < alpha / active.size();
+    if (sig) significant.push_back(c);
+    channels_json.push_back({{"name", ch[c].name}, {"unit", ch[c].unit}, {"floor_rms", st[c].scale},
+                             {"rms", std::sqrt(mean_square(resid0_train.col(c)))}, {"ms_over_floor", ms},
+                             {"n_eff", st[c].n_eff}, {"p", p}, {"significant", sig},
+                             {"ljung_box", {{"q", lb.q}, {"p", lb.p}, {"lags", lb.lags}}}});
+  }
+  std::sort(significant.begin(), significant.end(), [&](int a, int b) {
+    return mean_square(resid0_train.col(a)) / (st[a].scale * st[a].scale) >
+           mean_square(resid0_train.col(b)) / (st[b].scale * st[b].scale);
+  });
+
+  // 2. Localise the significant channels.
+  std::vector<double> grid_train;
+  for (std::size_t r = 0; r < grid.size(); ++r)
+    if (train[r]) grid_train.push_back(grid[r]);
+  const std::vector<Regressor> regressors = regime_regressors(measured, grid_train);
+  nlohmann::json localisation = nlohmann::json::array();
+  std::vector<LocalisedChannel> localised;
+  for (int c : significant) {
+    const Eigen::VectorXd rc = resid0_train.col(c) / st[c].scale;
+    localised.push_back(localise(ch[c].name, rc, grid_train, regressors, st[c].n_eff / rc.size(), kBlock_s, alpha));
+    localisation.push_back(localised.back().json());
+  }
+
+  // 3. Name: sensitivities and stepwise selection.
+  SelectionProblem sp;
+  sp.r = r0;
+  sp.S = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n_rows), P);
+  nlohmann::json failed_runs = nlohmann::json::array();
+  for (int k = 0; k < P; ++k) {
+    if (!run_error[kNullSeeds + k].empty()) {
+      failed_runs.push_back({{"parameter", comps[k].label()}, {"error", run_error[kNullSeeds + k]}});
+      continue;
+    }
+    // r = y_meas - y_model, so d r / d theta = -(y_k - y_0) / delta.
+    sp.S.col(k) = -stack(rows_where(channel_residual(y[kNullSeeds + k], y[0]), train), st) / delta[k];
+  }
+  sp.groups.assign(lib.entries.size(), {});
+  for (int k = 0; k < P; ++k)
+    if (run_error[kNullSeeds + k].empty()) sp.groups[comps[k].entry].push_back(k);
+  // Blocks: kBlock_s of time, all channels of those rows together.
+  {
+    const long rows_t = static_cast<long>(resid0_train.rows());
+    sp.block.resize(static_cast<std::size_t>(n_rows));
+    std::size_t i = 0;
+    for (int c : active) {
+      (void)c;
+      for (long r = 0; r < rows_t; ++r) sp.block[i++] = static_cast<int>((grid_train[r] - grid_train.front()) / kBlock_s);
+    }
+  }
+  sp.floor_ss = floor_ss;
+  sp.kappa = kappa;
+  sp.reference_excess = std::max(0.0, r0.squaredNorm() - floor_ss);
+  const Screening screening = screen_entries(sp);
+
+  // 3-4. Name and add, alternating: a linear step names the entry that best explains the
+  // residual left so far, then the named entries are fitted together with the simulator in
+  // the loop, and the next step is taken on what that fit leaves.
+  std::atomic<int> fit_calls{0};
+  int fit_replays = 0;
+  auto evaluate = [&](const std::vector<int>& use_k, const std::vector<double>& theta, io::FlightLog* log_out) {
+    const int id = fit_calls++;
+    io::FlightLog log = replay(nominal, overlay_for(comps, use_k, theta), o.model_seed, work / ("fit" + std::to_string(id)));
+    Eigen::VectorXd r = stack(rows_where(channel_residual(y_meas, channel_matrix(log, grid)), train), st);
+    if (log_out) *log_out = std::move(log);
+    return r;
+  };
+  GapResult result;
+  std::vector<SelectionStep> steps_taken;
+  std::vector<int> chosen, use;  // entries named, their components
+  std::vector<double> theta_fit;
+  FitResult fit;
+  io::FlightLog fitted_log = nominal_log;
+  Eigen::VectorXd r_now = r0;
+  while (true) {
+    sp.r = r_now;
+    const SelectionStep step = next_entry(sp, chosen, o.selection);
+    if (step.entry < 0) break;
+    steps_taken.push_back(step);
+    chosen.push_back(step.entry);
+    const Eigen::VectorXd lin = linear_estimate(sp, chosen);
+    FitProblem fp;
+    std::vector<int> use_next;
+    for (int e : chosen)
+      for (int k : sp.groups[e]) use_next.push_back(k);
+    for (int k : use_next) {
+      const Component& c = comps[k];
+      const auto old = std::find(use.begin(), use.end(), k);
+      const double now = old == use.end() ? c.baseline : theta_fit[old - use.begin()];
+      fp.start.push_back(std::clamp(now + lin[k], c.lo, c.hi));
+      fp.lo.push_back(c.lo);
+      fp.hi.push_back(c.hi);
+      fp.step.push_back(0.02 * (c.hi - c.lo));
+    }
+    fp.residual = [&, use_next](const std::vector<double>& theta) { return evaluate(use_next, theta, nullptr); };
+    // A scalar effect can act through a saturation (an elevon that loses authority only matters
+    // once the controller runs out of it), so its response is far from the secant: a coarse scan
+    // over its range, with the linear estimate among the candidates, picks the basin to start in.
+    if (sp.groups[step.entry].size() == 1) {
+      const int k = sp.groups[step.entry][0];
+      const std::size_t slot = std::find(use_next.begin(), use_next.end(), k) - use_next.begin();
+      std::vector<double> candidates{fp.start[slot]};
+      for (int i = 1; i <= kScanPoints; ++i) candidates.push_back(comps[k].lo + (comps[k].hi - comps[k].lo) * i / kScanPoints);
+      std::vector<double> cost(candidates.size());
+      run_parallel(static_cast<int>(candidates.size()), o.threads, [&](int i) {
+        auto theta = fp.start;
+        theta[slot] = candidates[i];
+        cost[i] = evaluate(use_next, theta, nullptr).squaredNorm();
+      });
+      fit_replays += static_cast<int>(candidates.size());
+      fp.start[slot] = candidates[std::min_element(cost.begin(), cost.end()) - cost.begin()];
+    }
+    fp.kappa = kappa;
+    fp.floor_ss = floor_ss;
+    fp.threads = o.threads;
+    fp.max_iterations = o.max_iterations;
+    if (!o.quiet)
+      std::fprintf(stderr, "hongsim gap: step %zu names %s; fitting %zu parameter(s) with the simulator in the loop\n",
+                   chosen.size(), lib.entries[step.entry].name.c_str(), use_next.size());
+    fit = fit_parameters(fp);
+    fit_replays += fit.evaluations;
+    use = use_next;
+    theta_fit = fit.theta;
+    r_now = evaluate(use, theta_fit, &fitted_log);
+    ++fit_replays;
+  }
+  // Confidence: how often the bootstrap keeps each decision of the final model.
+  std::vector<Eigen::VectorXd> contribution(lib.entries.size(), Eigen::VectorXd::Zero(r0.size()));
+  for (std::size_t j = 0; j < use.size(); ++j)
+    contribution[comps[use[j]].entry] += sp.S.col(use[j]) * (theta_fit[j] - comps[use[j]].baseline);
+  sp.r = r_now;
+  const std::vector<double> confidence = bootstrap_confidence(sp, chosen, contribution, o.selection);
+  const Eigen::MatrixXd y_fit_grid = channel_matrix(fitted_log, grid);
+  const double ms1 = r_now.squaredNorm() / floor_ss;
+  const double p_overall1 = f_test_p(ms1, n_eff_stack, n_eff_floor);
+
+  // Verdict.
+  const double excess0 = std::max(0.0, ms0 - 1), excess1 = std::max(0.0, ms1 - 1);
+  if (use.empty())
+    result.verdict = p_overall0 < alpha ? "unexplained" : "none";
+  else
+    result.verdict = (p_overall1 < alpha && excess1 > o.unexplained_fraction * excess0) ? "unexplained" : "named";
+
+  // The named effects, their overlay (fitted components plus held parameters at the model's values).
+  EffectOverlay fitted_overlay;
+  nlohmann::json named = nlohmann::json::array();
+  if (!use.empty()) {
+    fitted_overlay = overlay_for(comps, use, theta_fit);
+    for (const auto& s : steps_taken) {
+      const LibraryEntry& e = lib.entries[s.entry];
+      NamedEffect ne;
+      ne.name = e.name;
+      ne.confidence = confidence[s.entry];
+      nlohmann::json params = nlohmann::json::object(), unc = nlohmann::json::object();
+      for (std::size_t j = 0; j < use.size(); ++j) {
+        if (comps[use[j]].entry != s.entry) continue;
+        ne.keys.push_back(comps[use[j]].label());
+        ne.values.push_back(theta_fit[j]);
+        ne.sigma.push_back(fit.sigma[j]);
+        params[comps[use[j]].label()] = theta_fit[j];
+        unc[comps[use[j]].label()] = fit.sigma[j];
+      }
+      ModelPtr m = load_model(nominal.model);
+      for (const auto& ov : nominal.overlays) apply_overlay_file(m.get(), ov);
+      apply_overlay(m.get(), nominal.effects, "nominal model");
+      for (const auto& p : e.parameters)
+        if (!p.fit) {
+          const auto [effect, key] = split_param_name(p.key);
+          fitted_overlay[effect][key] = param_vector(m.get(), p.key);
+        }
+      named.push_back({{"name", e.name}, {"parameters", params}, {"uncertainty", unc}, {"confidence", ne.confidence},
+                       {"partial_f", s.f}, {"p", s.p}, {"delta_bic", s.delta_bic}});
+      result.named.push_back(ne);
+    }
+  }
+  const auto overlay_path = o.out_dir / "overlay.yaml";
+  {
+    std::ostringstream c;
+    c << "hongsim gap: verdict '" << result.verdict << "' for " << o.measured.string() << " on " << o.scenario.string();
+    for (const auto& ne : result.named)
+      for (std::size_t j = 0; j < ne.keys.size(); ++j)
+        c << "\n" << ne.keys[j] << " = " << ne.values[j] << " +- " << ne.sigma[j] << " (1 sigma), confidence " << ne.confidence;
+    if (result.named.empty()) c << "\nno effect named: the overlay is empty";
+    write_overlay_file(overlay_path, fitted_overlay, c.str());
+  }
+
+  // Ranking: selected entries first in their order, then by what each explains alone.
+  std::vector<int> order(lib.entries.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto rank_of = [&](int e) {
+    for (std::size_t i = 0; i < steps_taken.size(); ++i)
+      if (steps_taken[i].entry == e) return static_cast<int>(i);
+    return 1000;
+  };
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    if (rank_of(a) != rank_of(b)) return rank_of(a) < rank_of(b);
+    return screening.alone[a] > screening.alone[b];
+  });
+  nlohmann::json ranking = nlohmann::json::array();
+  std::vector<RankedEntry> ranked;
+  for (int e : order) {
+    ranking.push_back({{"name", lib.entries[e].name}, {"score", screening.alone[e]}, {"confidence", confidence[e]},
+                       {"selected", rank_of(e) < 1000}});
+    ranked.push_back({lib.entries[e].name, screening.alone[e], confidence[e], rank_of(e) < 1000});
+  }
+  // Indistinguishable: entries whose sensitivities span nearly the same directions, among those
+  // that explain a real share of the residual, and the experiment that would separate them.
+  nlohmann::json indistinguishable = nlohmann::json::array();
+  nlohmann::json separating = nlohmann::json::array();
+  for (std::size_t a = 0; a < lib.entries.size(); ++a)
+    for (std::size_t b = a + 1; b < lib.entries.size(); ++b) {
+      if (screening.collinearity(a, b) < 0.95) continue;
+      if (std::max(screening.alone[a], screening.alone[b]) < 0.1) continue;
+      indistinguishable.push_back({lib.entries[a].name, lib.entries[b].name});
+      std::string exp;
+      for (const auto& x : lib.entries[a].experiments)
+        if (std::find(lib.entries[b].experiments.begin(), lib.entries[b].experiments.end(), x) == lib.entries[b].experiments.end()) exp = x;
+      for (const auto& x : lib.entries[b].experiments)
+        if (exp.empty() && std::find(lib.entries[a].experiments.begin(), lib.entries[a].experiments.end(), x) == lib.entries[a].experiments.end()) exp = x;
+      separating.push_back({{"entries", {lib.entries[a].name, lib.entries[b].name}}, {"collinearity", screening.collinearity(a, b)},
+                            {"experiment", exp.empty() ? nlohmann::json() : nlohmann::json(exp)},
+                            {"why", lib.entries[a].separates + " / " + lib.entries[b].separates}});
+    }
+
+  // 5. Shrink, on data the fit never saw.
+  Eigen::MatrixXd before, after;
+  std::vector<double> test_grid;
+  io::FlightLog test_measured, test_before = nominal_log, test_after = fitted_log;
+  Eigen::MatrixXd y_test_meas, y_test_before, y_test_after;
+  if (have_holdout) {
+    test_grid = comparison_grid(holdout, 0.0, o.grid_rate_hz);
+    test_measured = holdout;
+    y_test_meas = channel_matrix(holdout, test_grid);
+    // The held-out flight is the same experiment, so the model's replays are the same ones.
+    y_test_before = channel_matrix(nominal_log, test_grid);
+    y_test_after = channel_matrix(fitted_log, test_grid);
+  } else {
+    for (std::size_t r = 0; r < grid.size(); ++r)
+      if (test[r]) test_grid.push_back(grid[r]);
+    test_measured = measured;
+    y_test_meas = rows_where(y_meas, test);
+    y_test_before = rows_where(y[0], test);
+    y_test_after = rows_where(y_fit_grid, test);
+  }
+  before = channel_residual(y_test_meas, y_test_before);
+  after = channel_residual(y_test_meas, y_test_after);
+  const Gap gap_before = gap_of(before, st), gap_after = gap_of(after, st);
+  result.shrink = gap_before.excess > 0 ? 1 - gap_after.excess / gap_before.excess : 0.0;
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  nlohmann::json j;
+  j["verdict"] = result.verdict;
+  j["named_effects"] = named;
+  j["ranking"] = ranking;
+  j["indistinguishable"] = indistinguishable;
+  j["separating_experiments"] = separating;
+  j["gap_before"] = gap_before.ms;
+  j["gap_after"] = gap_after.ms;
+  j["gap_before_rms"] = gap_before.rms;
+  j["gap_after_rms"] = gap_after.rms;
+  j["gap_excess_before"] = gap_before.excess;
+  j["gap_excess_after"] = gap_after.excess;
+  j["shrink"] = result.shrink;
+  j["overlay"] = overlay_path.string();
+  j["holdout"] = have_holdout ? o.holdout.string() : "last " + std::to_string(o.holdout_fraction) + " of the measured log";
+  j["metrics"] = {{"measured", metrics_json(test_measured, scenario)},
+                  {"before", metrics_json(test_before, scenario)},
+                  {"after", metrics_json(test_after, scenario)}};
+  j["channels"] = channels_json;
+  j["localisation"] = localisation;
+  j["statistics"] = {{"alpha", alpha}, {"rows", n_rows}, {"effective_samples", n_eff_stack},
+                     {"effective_channels", m_eff}, {"channels", active.size()}, {"ms_over_floor_before", ms0}, {"p_before", p_overall0},
+                     {"ms_over_floor_after_fit", ms1}, {"p_after_fit", p_overall1},
+                     {"selection", "forward stepwise, partial F and BIC in effective samples; moving-block bootstrap"},
+                     {"bootstrap", o.selection.bootstrap}, {"block_s", kBlock_s}};
+  nlohmann::json steps = nlohmann::json::array();
+  for (const auto& s : steps_taken)
+    steps.push_back({{"entry", lib.entries[s.entry].name}, {"f", s.f}, {"p", s.p}, {"delta_bic", s.delta_bic}, {"explained_share_of_excess", s.explained}});
+  j["selection_steps"] = steps;
+  if (!use.empty())
+    j["fit"] = {{"cost_start", fit.cost_start}, {"cost_final", fit.cost_final}, {"iterations", fit.iterations},
+                {"replays", fit_replays}, {"converged", fit.converged}, {"message", fit.message}};
+  j["failed_replays"] = failed_runs;
+  j["inputs"] = {{"measured", o.measured.string()}, {"scenario", o.scenario.string()},
+                 {"model_overlays", nlohmann::json::array()}, {"library", lib.file.string()}, {"model_seed", o.model_seed},
+                 {"grid_rate_hz", o.grid_rate_hz}, {"threads", o.threads}};
+  for (const auto& f : o.model_overlays) j["inputs"]["model_overlays"].push_back(f.string());
+  j["wall_s"] = result.wall_s;
+  j["replays"] = n_runs + fit_replays;
+  result.json = j;
+  io::write_json(o.out_dir / "gap.json", j);
+
+  // Report and plots.
+  ReportInputs ri;
+  ri.out_dir = o.out_dir;
+  ri.json = j;
+  ri.ranked = ranked;
+  ri.localised = localised;
+  ri.test_grid = test_grid;
+  ri.measured = y_test_meas;
+  ri.before = y_test_before;
+  ri.after = y_test_after;
+  for (int c : significant) ri.channels.push_back(c);
+  if (ri.channels.empty())
+    for (int c : active) ri.channels.push_back(c);
+  ri.plots = o.plots;
+  write_gap_report(ri);
+  std::error_code ec;
+  std::filesystem::remove_all(work, ec);
+  return result;
+}
+
+}  // namespace hongsim::gap

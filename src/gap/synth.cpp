@@ -1,0 +1,56 @@
+#include "gap/synth.h"
+
+#include "gap/measurement.h"
+#include "gap/replay.h"
+#include "io/json_file.h"
+#include "sim/runner.h"
+#include "sim/scenario.h"
+
+namespace hongsim::gap {
+
+std::filesystem::path synthesize(const SynthOptions& o) {
+  const Scenario s = load_scenario(o.scenario, o.sets);
+  EffectOverlay truth;
+  for (const auto& f : o.truth) truth = merge_overlays(truth, read_overlay_file(f));
+  truth = merge_overlays(truth, o.truth_inline);
+  std::filesystem::create_directories(o.out_dir / "truth");
+  write_overlay_file(o.out_dir / "truth" / "overlay.yaml", truth,
+                     "hidden truth of a hongsim synth run: the gap workflow never reads this folder");
+
+  Scenario flown = s;
+  flown.effects = merge_overlays(s.effects, truth);
+  RunOptions ro;
+  ro.out_dir = o.out_dir / "truth" / "simulator";  // the simulator's own (truth) log stays with the truth
+  ro.seed = o.seed;
+  ro.quiet = o.quiet;
+  ro.plots = false;
+  const RunResult r = run_scenario(flown, ro);
+  const io::FlightLog measured = measure(io::read_flight_log(r.log_csv), MeasurementNoise{}, o.seed);
+  const auto log_csv = o.out_dir / "log.csv";
+  write_measured_log(log_csv, measured);
+
+  nlohmann::json side;
+  side["source"] = "hongsim synth";
+  side["scenario"] = s.file.string();
+  side["name"] = s.name;
+  side["columns"] = measured.columns;
+  const MeasurementNoise nz;
+  side["measurement"] = {{"mocap_rate_hz", nz.mocap_rate_hz}, {"position_sigma_m", nz.position_sigma_m},
+                         {"attitude_sigma_rad", nz.attitude_sigma_rad}, {"velocity_sigma_m_s", nz.velocity_sigma_m_s},
+                         {"encoder_bits", nz.encoder_bits}, {"battery_v_sigma", nz.battery_v_sigma},
+                         {"battery_a_sigma", nz.battery_a_sigma}};
+  side["rows"] = measured.rows();
+  io::write_json(o.out_dir / "log.json", side);
+
+  nlohmann::json t;
+  t["seed"] = o.seed;
+  t["scenario"] = s.file.string();
+  t["sets"] = o.sets;
+  t["effects"] = nlohmann::json::object();
+  for (const auto& [effect, params] : truth)
+    for (const auto& [key, values] : params) t["effects"][effect + "." + key] = values;
+  io::write_json(o.out_dir / "truth" / "truth.json", t);
+  return log_csv;
+}
+
+}  // namespace hongsim::gap
