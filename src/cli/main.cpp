@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   hongsim::cli::add_bench_command(app);
   hongsim::cli::add_synth_command(app);
   hongsim::cli::add_gap_command(app);
+  hongsim::cli::add_gap_eval_command(app);
   hongsim::cli::add_render_demo_command(app);
   try {
     hongsim::install_mujoco_handlers();

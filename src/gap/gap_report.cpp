@@ -69,16 +69,10 @@ void plots(const ReportInputs& in) {
   if (!in.localised.empty()) {
     const LocalisedChannel& l = in.localised.front();
     io::PlotSpec p;
-    p.title = "residual of " + l.channel + " against " + l.regressor + " (eta^2 " + num(l.eta2, 2) + ")";
+    p.title = "residual of " + l.channel + " against " + l.regressor + " (where it grows: eta^2 " + num(l.eta2, 2) + ")";
     p.xlabel = l.regressor + " (" + l.unit + ")";
     p.ylabel = "residual / floor";
-    io::Series pts{"residual", l.regressor_values, l.residual, "points"};
-    io::Series bins{"rms per quintile bin", {}, {}, "linespoints"};
-    for (const auto& b : l.bins) {
-      bins.x.push_back(0.5 * (b.lo + b.hi));
-      bins.y.push_back(std::sqrt(b.ms));
-    }
-    p.series = {pts, bins};
+    p.series = {{"residual", l.regressor_values, l.residual, "points"}};
     io::plot_png(in.out_dir / "localise.png", p);
   }
   // The ranking.
@@ -124,11 +118,22 @@ void write_gap_report(const ReportInputs& in) {
   md << "\n(** significant at alpha / channels.)\n\n## 2. Localise\n\n";
   if (j["localisation"].empty()) md << "No channel is significant.\n\n";
   for (const auto& l : j["localisation"]) {
-    md << "- `" << l["channel"].get<std::string>() << "`: regime **" << l["regime"].get<std::string>() << "** (eta^2 "
-       << num(l["eta2"].get<double>(), 2) << "; ms / floor per quintile bin:";
+    md << "- `" << l["channel"].get<std::string>() << "` grows with **" << l["regime"].get<std::string>() << "** (eta^2 "
+       << num(l["eta2"].get<double>(), 2) << "; squared growth per quintile bin over its mean:";
     for (const auto& b : l["bins"])
-      md << " [" << num(b["from"].get<double>(), 3) << ", " << num(b["to"].get<double>(), 3) << "] " << num(b["ms_over_floor"].get<double>(), 3) << ";";
-    md << ") windows:";
+      md << " [" << num(b["from"].get<double>(), 3) << ", " << num(b["to"].get<double>(), 3) << "] "
+         << num(b["growth_ms_over_mean"].get<double>(), 3) << ";";
+    md << "); its level follows " << l["level_regime"].get<std::string>() << " (eta^2 " << num(l["level_eta2"].get<double>(), 2)
+       << "); grows most at:";
+    for (const auto& g : l["growth_regimes"]) {
+      const nlohmann::json* peak = nullptr;
+      for (const auto& b : g["bins"])
+        if (!peak || b["growth_ms_over_mean"].get<double>() > (*peak)["growth_ms_over_mean"].get<double>()) peak = &b;
+      if (peak)
+        md << " " << g["regime"].get<std::string>() << " " << num((*peak)["from"].get<double>(), 3) << "-"
+           << num((*peak)["to"].get<double>(), 3) << " " << g["unit"].get<std::string>() << ";";
+    }
+    md << " windows:";
     if (l["windows_s"].empty()) md << " none";
     for (const auto& w : l["windows_s"]) md << " " << num(w[0].get<double>(), 3) << "-" << num(w[1].get<double>(), 3) << " s";
     md << "\n";

@@ -1,0 +1,46 @@
+#include <cstdio>
+
+#include "cli/commands.h"
+#include "gap/gap_eval.h"
+
+namespace hongsim::cli {
+
+void add_gap_eval_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "gap-eval", "Score the gap workflow on hidden effects: per library entry a hidden value on its experiment, plus "
+                  "null, pair and out-of-library cases; resumable (finished cases are kept)");
+  struct Args {
+    std::string out = "out/gap_eval";
+    std::vector<std::string> entries, sets;
+    int seeds = 5, nulls = -1, threads = 2, bootstrap = 100;
+    bool no_pairs = false, no_ool = false, quiet = false;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("--out", a->out, "output directory")->capture_default_str();
+  cmd->add_option("--entries", a->entries, "only these entries' hidden-effect cases (default: all)");
+  cmd->add_option("--seeds", a->seeds, "cases per entry (and per pair / out-of-library case)")->capture_default_str()->check(CLI::Range(0, 1000));
+  cmd->add_option("--nulls", a->nulls, "null cases (default: --seeds)")->check(CLI::Range(0, 1000));
+  cmd->add_flag("--no-pairs", a->no_pairs, "skip the pair cases");
+  cmd->add_flag("--no-out-of-library", a->no_ool, "skip the out-of-library cases");
+  cmd->add_option("--set", a->sets, "override a key of every experiment: KEY=VALUE (e.g. duration=5)");
+  cmd->add_option("--threads", a->threads, "parallel replays inside each gap run")->capture_default_str()->check(CLI::Range(1, 64));
+  cmd->add_option("--bootstrap", a->bootstrap, "bootstrap resamples per gap run")->capture_default_str()->check(CLI::Range(0, 100000));
+  cmd->add_flag("--quiet", a->quiet, "no progress output");
+  cmd->callback([a] {
+    gap::GapEvalOptions o;
+    o.out_dir = a->out;
+    o.entries = a->entries;
+    o.seeds = a->seeds;
+    o.null_cases = a->nulls;
+    o.pairs = !a->no_pairs;
+    o.out_of_library = !a->no_ool;
+    o.sets = a->sets;
+    o.threads = a->threads;
+    o.bootstrap = a->bootstrap;
+    o.quiet = a->quiet;
+    const auto j = gap::run_gap_eval(o);
+    std::printf("gap-eval: %s\n  -> %s/gap_eval.json, gap_eval.md\n", j["requirements"].dump().c_str(), a->out.c_str());
+  });
+}
+
+}  // namespace hongsim::cli

@@ -1,0 +1,292 @@
+#include "gap/gap_eval.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "gap/effect_library.h"
+#include "gap/gap_workflow.h"
+#include "gap/replay.h"
+#include "gap/synth.h"
+#include "io/atomic_file.h"
+#include "io/json_file.h"
+#include "sim/model.h"
+#include "sim/params.h"
+
+namespace hongsim::gap {
+namespace {
+
+constexpr double kMinDistance = 0.25;  // a hidden value lies at least this share of its range from absent
+
+struct EvalCase {
+  std::string id, kind, scenario;       // kind: entry | null | pair | out_of_library
+  std::vector<std::string> hidden;      // library entries hidden (entry, pair)
+  EffectOverlay truth;                  // on top of the nominal model
+  std::vector<double> truth_values;     // entry cases: the fitted components' hidden values
+  std::uint64_t seed = 1;
+};
+
+std::filesystem::path scenario_path(const std::string& rel) {
+  return std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios" / rel;
+}
+
+// Every library entry's fitted parameters at their absent values.
+EffectOverlay nominal_overlay(const EffectLibrary& lib) {
+  EffectOverlay o;
+  for (const auto& e : lib.entries) o = merge_overlays(o, entry_overlay(e, absent_values(e)));
+  return o;
+}
+
+std::vector<double> draw_hidden(const LibraryEntry& e, std::mt19937_64& rng) {
+  const std::vector<double> absent = absent_values(e);
+  std::vector<double> lo, hi;
+  for (const auto& p : e.parameters)
+    if (p.fit)
+      for (int i = 0; i < p.size(); ++i) { lo.push_back(p.lo); hi.push_back(p.hi); }
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (;;) {
+    std::vector<double> v(absent.size());
+    double far = 0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      v[i] = lo[i] + u(rng) * (hi[i] - lo[i]);
+      far = std::max(far, std::fabs(v[i] - absent[i]) / (hi[i] - lo[i]));
+    }
+    if (far >= kMinDistance) return v;
+  }
+}
+
+std::string text_of(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+nlohmann::json score_case(const EvalCase& c, const nlohmann::json& g, const EffectLibrary& lib) {
+  nlohmann::json s;
+  s["id"] = c.id;
+  s["kind"] = c.kind;
+  s["scenario"] = c.scenario;
+  s["seed"] = c.seed;
+  s["hidden"] = c.hidden;
+  s["verdict"] = g["verdict"];
+  s["first"] = g["ranking"].empty() ? nlohmann::json() : g["ranking"][0]["name"];
+  s["named"] = nlohmann::json::array();
+  for (const auto& n : g["named_effects"]) s["named"].push_back(n["name"]);
+  s["shrink"] = g["shrink"];
+  s["wall_s"] = g["wall_s"];
+  auto named = [&](const std::string& name) {
+    for (const auto& n : g["named_effects"])
+      if (n["name"] == name) return true;
+    return false;
+  };
+  if (c.kind == "entry") {
+    const LibraryEntry& e = lib.entry(c.hidden[0]);
+    s["named_first"] = g["verdict"] == "named" && s["first"] == e.name;
+    s["truth"] = c.truth_values;
+    const std::vector<double> absent = absent_values(e);
+    for (const auto& n : g["named_effects"]) {
+      if (n["name"] != e.name) continue;
+      std::vector<double> fit, sigma;
+      for (const auto& [k, v] : n["parameters"].items()) fit.push_back(v.get<double>());
+      for (const auto& [k, v] : n["uncertainty"].items()) sigma.push_back(v.get<double>());
+      // nlohmann's object iterates keys in order, the same order as the components' labels
+      double err = 0, dist = 0;
+      bool inside = fit.size() == c.truth_values.size();
+      for (std::size_t i = 0; i < fit.size() && i < c.truth_values.size(); ++i) {
+        err += (fit[i] - c.truth_values[i]) * (fit[i] - c.truth_values[i]);
+        dist += (c.truth_values[i] - absent[i]) * (c.truth_values[i] - absent[i]);
+        inside = inside && std::fabs(fit[i] - c.truth_values[i]) <= 1.96 * sigma[i];
+      }
+      s["fit"] = fit;
+      s["sigma"] = sigma;
+      s["relative_error"] = std::sqrt(err / std::max(dist, 1e-300));
+      s["truth_inside_95"] = inside;
+      s["parameter_ok"] = s["relative_error"].get<double>() <= 0.2 || inside;
+    }
+    if (!s.contains("parameter_ok")) s["parameter_ok"] = false;
+  } else if (c.kind == "null") {
+    s["ok"] = g["verdict"] == "none";
+  } else if (c.kind == "pair") {
+    s["ok"] = named(c.hidden[0]) && named(c.hidden[1]);
+  } else {
+    s["ok"] = g["verdict"] == "unexplained";
+  }
+  return s;
+}
+
+}  // namespace
+
+nlohmann::json run_gap_eval(const GapEvalOptions& o) {
+  const EffectLibrary lib = load_library(bundled_library_path());
+  std::filesystem::create_directories(o.out_dir);
+  const EffectOverlay nominal = nominal_overlay(lib);
+  const auto nominal_path = o.out_dir / "nominal.yaml";
+  write_overlay_file(nominal_path, nominal, "gap-eval's nominal model: every library entry at its absent value");
+
+  std::vector<EvalCase> cases;
+  std::vector<std::string> names = o.entries;
+  if (names.empty())
+    for (const auto& e : lib.entries) names.push_back(e.name);
+  for (const auto& name : names) {
+    const LibraryEntry& e = lib.entry(name);
+    const int index = static_cast<int>(&e - lib.entries.data());
+    for (int k = 1; k <= o.seeds; ++k) {
+      std::mt19937_64 rng(1000003ULL * k + index);
+      EvalCase c;
+      c.kind = "entry";
+      c.id = name + "_" + std::to_string(k);
+      c.scenario = e.experiments.front();
+      c.hidden = {name};
+      c.truth_values = draw_hidden(e, rng);
+      c.truth = entry_overlay(e, c.truth_values);
+      c.seed = 100 + k;
+      cases.push_back(c);
+    }
+  }
+  const int nulls = o.null_cases < 0 ? o.seeds : o.null_cases;
+  for (int k = 1; k <= nulls; ++k) cases.push_back({"null_" + std::to_string(k), "null", "gap/ident_hover_sea.yaml", {}, {}, {}, 200ULL + k});
+  if (o.pairs) {
+    // Two effects on different axes: thrust (mass) with the rate sensor; roll trim with a drift.
+    const std::vector<std::pair<std::string, std::string>> pairs = {{"mass_error", "gyro_bias"},
+                                                                     {"rotor_thrust_loss", "steady_wind"}};
+    for (int k = 1; k <= o.seeds; ++k)
+      for (std::size_t p = 0; p < pairs.size(); ++p) {
+        std::mt19937_64 rng(7000003ULL * k + p);
+        EvalCase c{"pair_" + pairs[p].first + "+" + pairs[p].second + "_" + std::to_string(k), "pair", "gap/ident_hover_sea.yaml",
+                   {pairs[p].first, pairs[p].second}, {}, {}, 300ULL + 10 * k + p};
+        for (const auto& n : c.hidden) c.truth = merge_overlays(c.truth, entry_overlay(lib.entry(n), draw_hidden(lib.entry(n), rng)));
+        cases.push_back(c);
+      }
+  }
+  if (o.out_of_library) {
+    // MJCF parameters no library entry touches: the blades' collective pitch (+1.5 deg: more
+    // thrust per throttle, which no entry can give), the elevons' chord (x0.6: less authority in
+    // the air, under CEA), and a uniform inflow instead of Pitt-Peters (changes the cyclic moment).
+    const std::vector<std::tuple<std::string, std::string, EffectOverlay>> ool = {
+        {"collective", "gap/ident_hover_sea.yaml", {{"blade_element", {{"collective_offset_deg", {1.5}}}}}},
+        {"elevon_chord", "gap/ident_hover_cea.yaml", {{"wing_aero", {{"elevon.chord", {0.036}}}}}},
+        {"uniform_inflow", "gap/ident_hover_sea.yaml", {{"induced_inflow", {{"model", {1}}}}}}};
+    for (int k = 1; k <= o.seeds; ++k)
+      for (std::size_t p = 0; p < ool.size(); ++p)
+        cases.push_back({"ool_" + std::get<0>(ool[p]) + "_" + std::to_string(k), "out_of_library", std::get<1>(ool[p]), {},
+                         std::get<2>(ool[p]), {}, 400ULL + 10 * k + p});
+  }
+
+  nlohmann::json scores = nlohmann::json::array();
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const EvalCase& c = cases[i];
+    const auto dir = o.out_dir / "cases" / c.id;
+    const auto score_file = dir / "score.json";
+    if (std::filesystem::exists(score_file)) {
+      scores.push_back(nlohmann::json::parse(text_of(score_file)));
+      continue;
+    }
+    if (!o.quiet) std::fprintf(stderr, "hongsim gap-eval: case %zu/%zu %s\n", i + 1, cases.size(), c.id.c_str());
+    nlohmann::json s;
+    try {
+      SynthOptions so;
+      so.scenario = scenario_path(c.scenario);
+      so.sets = o.sets;
+      so.truth_inline = merge_overlays(nominal, c.truth);
+      so.quiet = true;
+      so.seed = c.seed;
+      so.out_dir = dir / "measured";
+      const auto measured = synthesize(so);
+      so.seed = c.seed + 50000;
+      so.out_dir = dir / "holdout";
+      const auto holdout = synthesize(so);
+      GapOptions go;
+      go.measured = measured;
+      go.holdout = holdout;
+      go.scenario = scenario_path(c.scenario);
+      go.sets = o.sets;
+      go.model_overlays = {nominal_path};
+      go.out_dir = dir / "gap";
+      go.threads = o.threads;
+      go.selection.bootstrap = o.bootstrap;
+      go.quiet = true;
+      go.plots = false;
+      const GapResult r = run_gap(go);
+      s = score_case(c, r.json, lib);
+    } catch (const std::exception& e) {
+      s = {{"id", c.id}, {"kind", c.kind}, {"error", e.what()}};
+    }
+    io::write_json(score_file, s);
+    scores.push_back(s);
+    if (!o.quiet) std::fprintf(stderr, "  -> %s\n", s.dump().substr(0, 300).c_str());
+  }
+
+  // Aggregate.
+  nlohmann::json per_entry = nlohmann::json::object();
+  std::vector<double> shrinks;
+  int null_n = 0, null_ok = 0, pair_n = 0, pair_ok = 0, ool_n = 0, ool_ok = 0, errors = 0;
+  for (const auto& s : scores) {
+    if (s.contains("error")) { ++errors; continue; }
+    const std::string kind = s["kind"];
+    if (kind == "entry") {
+      auto& e = per_entry[s["hidden"][0].get<std::string>()];
+      e["cases"] = e.value("cases", 0) + 1;
+      e["named_first"] = e.value("named_first", 0) + (s["named_first"].get<bool>() ? 1 : 0);
+      e["parameter_ok"] = e.value("parameter_ok", 0) + (s["parameter_ok"].get<bool>() ? 1 : 0);
+      e["shrinks"].push_back(s["shrink"]);
+      if (s.contains("relative_error")) e["relative_errors"].push_back(s["relative_error"]);
+      shrinks.push_back(s["shrink"].get<double>());
+    } else if (kind == "null") {
+      ++null_n; null_ok += s["ok"].get<bool>();
+    } else if (kind == "pair") {
+      ++pair_n; pair_ok += s["ok"].get<bool>();
+    } else {
+      ++ool_n; ool_ok += s["ok"].get<bool>();
+    }
+  }
+  bool all_entries_ok = true;
+  for (auto& [name, e] : per_entry.items()) {
+    const double n = e["cases"].get<double>();
+    e["named_first_rate"] = e["named_first"].get<double>() / n;
+    e["parameter_ok_rate"] = e["parameter_ok"].get<double>() / n;
+    e["median_shrink"] = median(e["shrinks"].get<std::vector<double>>());
+    e["median_relative_error"] = e.contains("relative_errors") ? median(e["relative_errors"].get<std::vector<double>>()) : NAN;
+    all_entries_ok = all_entries_ok && e["named_first_rate"].get<double>() >= 0.9 && e["parameter_ok_rate"].get<double>() >= 0.9;
+  }
+  nlohmann::json j;
+  j["entries"] = per_entry;
+  j["median_shrink"] = median(shrinks);
+  j["null"] = {{"cases", null_n}, {"none_rate", null_n ? double(null_ok) / null_n : NAN}, {"false_alarm_rate", null_n ? 1 - double(null_ok) / null_n : NAN}};
+  j["pairs"] = {{"cases", pair_n}, {"both_named_rate", pair_n ? double(pair_ok) / pair_n : NAN}};
+  j["out_of_library"] = {{"cases", ool_n}, {"unexplained_rate", ool_n ? double(ool_ok) / ool_n : NAN}};
+  j["errors"] = errors;
+  j["requirements"] = {{"entries_named_first_90_and_parameter_90", all_entries_ok},
+                       {"median_shrink_50", median(shrinks) >= 0.5},
+                       {"null_none_95", null_n == 0 || double(null_ok) / null_n >= 0.95},
+                       {"pairs_80", pair_n == 0 || double(pair_ok) / pair_n >= 0.8},
+                       {"out_of_library_80", ool_n == 0 || double(ool_ok) / ool_n >= 0.8}};
+  j["cases"] = scores;
+  j["options"] = {{"seeds", o.seeds}, {"sets", o.sets}, {"bootstrap", o.bootstrap}};
+  io::write_json(o.out_dir / "gap_eval.json", j);
+
+  std::ostringstream md;
+  md << "| entry | cases | named first | parameter within 20 % or 95 % CI | median rel. error | median held-out shrink |\n"
+        "|---|---|---|---|---|---|\n";
+  auto pct = [](double v) { char b[32]; std::snprintf(b, sizeof b, "%.0f %%", 100 * v); return std::string(std::isfinite(v) ? b : "-"); };
+  for (const auto& [name, e] : per_entry.items())
+    md << "| " << name << " | " << e["cases"].get<int>() << " | " << pct(e["named_first_rate"].get<double>()) << " | "
+       << pct(e["parameter_ok_rate"].get<double>()) << " | "
+       << (e["median_relative_error"].is_number() ? pct(e["median_relative_error"].get<double>()) : "-") << " | "
+       << pct(e["median_shrink"].get<double>()) << " |\n";
+  md << "\nnull: " << null_ok << "/" << null_n << " 'no missing effect found'; pairs: " << pair_ok << "/" << pair_n
+     << " both named; out of library: " << ool_ok << "/" << ool_n << " 'unexplained'; errors: " << errors << "\n";
+  io::write_file_atomically(o.out_dir / "gap_eval.md", md.str());
+  return j;
+}
+
+}  // namespace hongsim::gap

@@ -1,0 +1,33 @@
+#pragma once
+// `hongsim gap-eval` (issue 12 §5): the gap workflow scored on data with known hidden effects.
+// For each library entry and seed, a hidden value drawn from the entry's range is flown on the
+// entry's first experiment (`hongsim synth`, plus a held-out flight with another seed), `gap`
+// runs on the nominal model (every entry at its absent value) and is scored: named first,
+// parameter error, held-out shrink. Also null cases (noise only), pairs (two effects on
+// different axes) and out-of-library cases (a change to the model's MJCF parameters that no
+// entry models, where the honest answer is "unexplained"). Resumable: a case whose score.json
+// exists is not run again.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace hongsim::gap {
+
+struct GapEvalOptions {
+  std::filesystem::path out_dir;
+  std::vector<std::string> entries;  // hidden-effect cases for these entries (empty: all)
+  int seeds = 5;                     // cases per entry
+  int null_cases = -1;               // -1: `seeds`
+  bool pairs = true, out_of_library = true;
+  std::vector<std::string> sets;     // --set on every experiment (e.g. duration=5 for a quick run)
+  int threads = 2;
+  int bootstrap = 100;
+  bool quiet = false;
+};
+
+// Writes DIR/gap_eval.json and DIR/gap_eval.md; returns the JSON.
+nlohmann::json run_gap_eval(const GapEvalOptions& options);
+
+}  // namespace hongsim::gap
