@@ -85,7 +85,9 @@ void write_overlay_file(const std::filesystem::path& file, const EffectOverlay& 
   os.precision(17);
   std::istringstream lines(comment);
   for (std::string l; std::getline(lines, l);) os << "# " << l << "\n";
-  os << "effects:\n";
+  // An empty overlay (a null case, a "none" verdict) must still read back: a bare "effects:"
+  // is a YAML null, which read_overlay_file refuses as not a mapping.
+  os << (overlay.empty() ? "effects: {}\n" : "effects:\n");
   for (const auto& [effect, params] : overlay) {
     os << "  " << effect << ":\n";
     for (const auto& [key, values] : params) {
