@@ -1,9 +1,12 @@
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "bench/bench.h"
+#include "bench/gap_bench.h"
 #include "cli/commands.h"
+#include "io/json_file.h"
 #include "render/render_bench.h"
 
 namespace hongsim::cli {
@@ -14,7 +17,7 @@ void add_bench_command(CLI::App& app) {
   struct Args {
     std::string out = "out/bench", models = "stand,hong_he,figure8_sea", modes = "effects,effects_off,bare";
     BenchOptions o;
-    bool no_render = false;
+    bool no_render = false, no_gap = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--out", args->out, "output directory (bench.json)")->capture_default_str();
@@ -36,6 +39,7 @@ void add_bench_command(CLI::App& app) {
                 "run MuJoCo's collision detection on every step (for comparison)");
   cmd->add_flag("--quiet", args->o.quiet, "no progress output");
   cmd->add_flag("--no-render", args->no_render, "skip the off-screen render frames/s (640x480, 1280x720)");
+  cmd->add_flag("--no-gap", args->no_gap, "skip the gap workflow's replay cost (ident_hover_sea, 5 s of flight)");
   cmd->callback([args] {
     BenchOptions o = args->o;
     o.models.clear();
@@ -67,6 +71,16 @@ void add_bench_command(CLI::App& app) {
     std::filesystem::create_directories(args->out);
     const auto path = std::filesystem::path(args->out) / "bench.json";
     write_bench_json(results, o, path, render);
+    if (!args->no_gap) {
+      const nlohmann::json g = bench_gap(5.0, 2);
+      std::printf("gap: replay RTF %.1f (bare mj_step %.1f, ratio %.2f); %.2f s per library entry per simulated second "
+                  "(%d components, 2 threads)\n",
+                  g["replay_rtf"].get<double>(), g["bare_mj_step_rtf"].get<double>(), g["ratio_to_bare"].get<double>(),
+                  g["s_per_entry_per_simulated_s"].get<double>(), g["library_components"].get<int>());
+      nlohmann::json doc = nlohmann::json::parse(std::ifstream(path));
+      doc["gap"] = g;
+      io::write_json(path, doc);
+    }
     std::printf("bench: wrote %s\n", path.string().c_str());
   });
 }

@@ -12,6 +12,7 @@
 #include "gap/replay.h"
 #include "gap/synth.h"
 #include "io/atomic_file.h"
+#include "io/flight_log.h"
 #include "io/json_file.h"
 #include "sim/model.h"
 #include "sim/params.h"
@@ -56,6 +57,20 @@ std::vector<double> draw_hidden(const LibraryEntry& e, std::mt19937_64& rng) {
     }
     if (far >= kMinDistance) return v;
   }
+}
+
+constexpr int kMaxRedraws = 10;
+
+// The flight was lost: an attitude error above 60 deg anywhere in the measured log.
+bool flight_lost(const std::filesystem::path& log_csv) {
+  const io::FlightLog log = io::read_flight_log(log_csv, {"roll", "pitch", "sp_roll", "sp_pitch"});
+  for (const char* a : {"roll", "pitch"}) {
+    const auto& v = log.column(a);
+    const auto& sp = log.column(std::string("sp_") + a);
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (std::fabs(std::remainder(v[i] - sp[i], 2 * M_PI)) > M_PI / 3) return true;
+  }
+  return false;
 }
 
 std::string text_of(const std::filesystem::path& p) {
@@ -197,11 +212,26 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
       SynthOptions so;
       so.scenario = scenario_path(c.scenario);
       so.sets = o.sets;
-      so.truth_inline = merge_overlays(nominal, c.truth);
       so.quiet = true;
       so.seed = c.seed;
       so.out_dir = dir / "measured";
-      const auto measured = synthesize(so);
+      // A hidden value can be one this aircraft's controllers cannot fly with (a 40 ms ESC lag
+      // flips it over in the pre-roll): a lost flight is no measurement anyone would fit, so
+      // such a value is recorded and another drawn.
+      EvalCase drawn = c;
+      nlohmann::json lost = nlohmann::json::array();
+      std::filesystem::path measured;
+      for (int attempt = 0;; ++attempt) {
+        so.truth_inline = merge_overlays(nominal, drawn.truth);
+        measured = synthesize(so);
+        if (!flight_lost(measured)) break;
+        lost.push_back(drawn.kind == "entry" ? nlohmann::json(drawn.truth_values) : nlohmann::json(drawn.id));
+        if (drawn.kind != "entry" || attempt >= kMaxRedraws)
+          throw std::runtime_error("the hidden effect loses the aircraft (attitude error > 60 deg)");
+        std::mt19937_64 rng(c.seed * 7919 + attempt);
+        drawn.truth_values = draw_hidden(lib.entry(c.hidden[0]), rng);
+        drawn.truth = entry_overlay(lib.entry(c.hidden[0]), drawn.truth_values);
+      }
       so.seed = c.seed + 50000;
       so.out_dir = dir / "holdout";
       const auto holdout = synthesize(so);
@@ -217,7 +247,8 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
       go.quiet = true;
       go.plots = false;
       const GapResult r = run_gap(go);
-      s = score_case(c, r.json, lib);
+      s = score_case(drawn, r.json, lib);
+      s["lost_draws"] = lost;
     } catch (const std::exception& e) {
       s = {{"id", c.id}, {"kind", c.kind}, {"error", e.what()}};
     }

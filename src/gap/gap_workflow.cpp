@@ -28,7 +28,7 @@ namespace {
 
 constexpr int kNullSeeds = 3;        // replays of the nominal model for the noise floor
 constexpr double kBlock_s = 1.0;     // bootstrap block and localisation window length
-constexpr int kScanPoints = 5;       // coarse scan of a scalar effect's range before its fit
+constexpr int kScanPoints = 5;       // a scalar entry's range is probed at 6 points (ends included)
 
 // One fitted component of a library entry.
 struct Component {
@@ -168,11 +168,25 @@ GapResult run_gap(const GapOptions& o) {
     comps = components(lib, m.get());
   }
   const int P = static_cast<int>(comps.size());
-  std::vector<double> delta(P);
+  // Probes of each component: a vector component (an offset, a wind, a bias) acts about
+  // linearly and gets one secant point half-way to the far end of its range; a scalar entry can
+  // act through a saturation or a threshold (a ground-effect loss, a lag, a deadband), so its
+  // range is scanned and the secant goes through the point that explains the residual best.
+  struct Probe { int k; double value; };
+  std::vector<Probe> probes;
+  std::vector<bool> scanned(P, false);
   for (int k = 0; k < P; ++k) {
     const Component& c = comps[k];
-    const double up = c.hi - c.baseline, down = c.baseline - c.lo;
-    delta[k] = up >= down ? 0.5 * up : -0.5 * down;
+    scanned[k] = lib.entries[c.entry].fitted_size() == 1;
+    if (scanned[k]) {
+      for (int i = 0; i <= kScanPoints; ++i) {
+        const double v = c.lo + (c.hi - c.lo) * i / kScanPoints;
+        if (std::fabs(v - c.baseline) > 0.05 * (c.hi - c.lo)) probes.push_back({k, v});
+      }
+    } else {
+      const double up = c.hi - c.baseline, down = c.baseline - c.lo;
+      probes.push_back({k, c.baseline + (up >= down ? 0.5 * up : -0.5 * down)});
+    }
   }
 
   const std::vector<double> grid = comparison_grid(measured, 0.0, o.grid_rate_hz);
@@ -186,7 +200,7 @@ GapResult run_gap(const GapOptions& o) {
   for (std::size_t r = 0; r < grid.size(); ++r) test[r] = !train[r];
 
   // 1. Compare: nominal replays (noise floor) and the sensitivity replays, all in parallel.
-  const int n_runs = kNullSeeds + P;
+  const int n_runs = kNullSeeds + static_cast<int>(probes.size());
   std::vector<Eigen::MatrixXd> y(n_runs);
   std::vector<std::string> run_error(n_runs);
   io::FlightLog nominal_log;
@@ -195,8 +209,8 @@ GapResult run_gap(const GapOptions& o) {
     const std::uint64_t seed = o.model_seed + (i < kNullSeeds ? i : 0);
     EffectOverlay extra;
     if (i >= kNullSeeds) {
-      const int k = i - kNullSeeds;
-      extra = overlay_for(comps, {k}, {comps[k].baseline + delta[k]});
+      const Probe& pr = probes[i - kNullSeeds];
+      extra = overlay_for(comps, {pr.k}, {pr.value});
     }
     try {
       const io::FlightLog log = replay(nominal, extra, seed, work / std::to_string(i));
@@ -294,17 +308,37 @@ GapResult run_gap(const GapOptions& o) {
   sp.r = r0;
   sp.S = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n_rows), P);
   nlohmann::json failed_runs = nlohmann::json::array();
-  for (int k = 0; k < P; ++k) {
-    if (!run_error[kNullSeeds + k].empty()) {
-      failed_runs.push_back({{"parameter", comps[k].label()}, {"error", run_error[kNullSeeds + k]}});
+  nlohmann::json scans = nlohmann::json::object();
+  std::vector<bool> has_sensitivity(P, false);
+  // Per component the probe whose secant is used: the best one of a scan if any improves on the
+  // nominal model, else the one nearest the baseline (the local slope).
+  std::vector<int> chosen_probe(P, -1);
+  std::vector<double> probe_cost(probes.size(), 0.0);
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    const Probe& pr = probes[i];
+    const Component& c = comps[pr.k];
+    if (!run_error[kNullSeeds + i].empty()) {
+      failed_runs.push_back({{"parameter", c.label()}, {"value", pr.value}, {"error", run_error[kNullSeeds + i]}});
       continue;
     }
-    // r = y_meas - y_model, so d r / d theta = -(y_k - y_0) / delta.
-    sp.S.col(k) = -stack(rows_where(channel_residual(y[kNullSeeds + k], y[0]), train), st) / delta[k];
+    probe_cost[i] = (r0 - stack(rows_where(channel_residual(y[kNullSeeds + i], y[0]), train), st)).squaredNorm() / floor_ss;
+    if (scanned[pr.k]) scans[c.label()].push_back({{"value", pr.value}, {"ms_over_floor", probe_cost[i]}});
+    const int j = chosen_probe[pr.k];
+    auto key = [&](std::size_t q) {
+      return probe_cost[q] < ms0 ? probe_cost[q] - 1e300 : std::fabs(probes[q].value - c.baseline);
+    };
+    if (j < 0 || key(i) < key(j)) chosen_probe[pr.k] = static_cast<int>(i);
+  }
+  for (int k = 0; k < P; ++k) {
+    const int i = chosen_probe[k];
+    if (i < 0) continue;
+    has_sensitivity[k] = true;
+    // r = y_meas - y_model, so d r / d theta = -(y_probe - y_0) / (value - baseline).
+    sp.S.col(k) = -stack(rows_where(channel_residual(y[kNullSeeds + i], y[0]), train), st) / (probes[i].value - comps[k].baseline);
   }
   sp.groups.assign(lib.entries.size(), {});
   for (int k = 0; k < P; ++k)
-    if (run_error[kNullSeeds + k].empty()) sp.groups[comps[k].entry].push_back(k);
+    if (has_sensitivity[k]) sp.groups[comps[k].entry].push_back(k);
   // Blocks: kBlock_s of time, all channels of those rows together.
   {
     const long rows_t = static_cast<long>(resid0_train.rows());
@@ -339,16 +373,18 @@ GapResult run_gap(const GapOptions& o) {
   FitResult fit;
   io::FlightLog fitted_log = nominal_log;
   Eigen::VectorXd r_now = r0;
+  std::vector<std::string> rejected;  // named by the linear step, refused by the simulator
+  const std::vector<std::vector<int>> all_groups = sp.groups;
   while (true) {
     sp.r = r_now;
     const SelectionStep step = next_entry(sp, chosen, o.selection);
     if (step.entry < 0) break;
-    steps_taken.push_back(step);
-    chosen.push_back(step.entry);
-    const Eigen::VectorXd lin = linear_estimate(sp, chosen);
+    auto chosen_next = chosen;
+    chosen_next.push_back(step.entry);
+    const Eigen::VectorXd lin = linear_estimate(sp, chosen_next);
     FitProblem fp;
     std::vector<int> use_next;
-    for (int e : chosen)
+    for (int e : chosen_next)
       for (int k : sp.groups[e]) use_next.push_back(k);
     for (int k : use_next) {
       const Component& c = comps[k];
@@ -360,37 +396,35 @@ GapResult run_gap(const GapOptions& o) {
       fp.step.push_back(0.02 * (c.hi - c.lo));
     }
     fp.residual = [&, use_next](const std::vector<double>& theta) { return evaluate(use_next, theta, nullptr); };
-    // A scalar effect can act through a saturation (an elevon that loses authority only matters
-    // once the controller runs out of it), so its response is far from the secant: a coarse scan
-    // over its range, with the linear estimate among the candidates, picks the basin to start in.
-    if (sp.groups[step.entry].size() == 1) {
-      const int k = sp.groups[step.entry][0];
-      const std::size_t slot = std::find(use_next.begin(), use_next.end(), k) - use_next.begin();
-      std::vector<double> candidates{fp.start[slot]};
-      for (int i = 1; i <= kScanPoints; ++i) candidates.push_back(comps[k].lo + (comps[k].hi - comps[k].lo) * i / kScanPoints);
-      std::vector<double> cost(candidates.size());
-      run_parallel(static_cast<int>(candidates.size()), o.threads, [&](int i) {
-        auto theta = fp.start;
-        theta[slot] = candidates[i];
-        cost[i] = evaluate(use_next, theta, nullptr).squaredNorm();
-      });
-      fit_replays += static_cast<int>(candidates.size());
-      fp.start[slot] = candidates[std::min_element(cost.begin(), cost.end()) - cost.begin()];
-    }
     fp.kappa = kappa;
     fp.floor_ss = floor_ss;
     fp.threads = o.threads;
     fp.max_iterations = o.max_iterations;
     if (!o.quiet)
-      std::fprintf(stderr, "hongsim gap: step %zu names %s; fitting %zu parameter(s) with the simulator in the loop\n",
-                   chosen.size(), lib.entries[step.entry].name.c_str(), use_next.size());
-    fit = fit_parameters(fp);
-    fit_replays += fit.evaluations;
-    use = use_next;
-    theta_fit = fit.theta;
-    r_now = evaluate(use, theta_fit, &fitted_log);
+      std::fprintf(stderr, "hongsim gap: step %zu tries %s; fitting %zu parameter(s) with the simulator in the loop\n",
+                   chosen_next.size(), lib.entries[step.entry].name.c_str(), use_next.size());
+    const FitResult trial = fit_parameters(fp);
+    fit_replays += trial.evaluations;
+    io::FlightLog trial_log;
+    const Eigen::VectorXd r_trial = evaluate(use_next, trial.theta, &trial_log);
     ++fit_replays;
+    // The linear step only predicts; the simulator decides. An entry whose bounded, nonlinear
+    // fit does not remove min_share of the first residual's excess is refused and not tried again.
+    const double removed = (r_now.squaredNorm() - r_trial.squaredNorm()) / std::max(sp.reference_excess, 1e-300);
+    if (removed < o.selection.min_share) {
+      rejected.push_back(lib.entries[step.entry].name);
+      sp.groups[step.entry].clear();
+      continue;
+    }
+    steps_taken.push_back(step);
+    chosen = chosen_next;
+    use = use_next;
+    fit = trial;
+    theta_fit = trial.theta;
+    r_now = r_trial;
+    fitted_log = std::move(trial_log);
   }
+  sp.groups = all_groups;
   // Confidence: how often the bootstrap keeps each decision of the final model.
   std::vector<Eigen::VectorXd> contribution(lib.entries.size(), Eigen::VectorXd::Zero(r0.size()));
   for (std::size_t j = 0; j < use.size(); ++j)
@@ -548,6 +582,8 @@ GapResult run_gap(const GapOptions& o) {
     j["fit"] = {{"cost_start", fit.cost_start}, {"cost_final", fit.cost_final}, {"iterations", fit.iterations},
                 {"replays", fit_replays}, {"converged", fit.converged}, {"message", fit.message}};
   j["failed_replays"] = failed_runs;
+  j["scans"] = scans;
+  j["rejected_by_fit"] = rejected;
   j["inputs"] = {{"measured", o.measured.string()}, {"scenario", o.scenario.string()},
                  {"model_overlays", nlohmann::json::array()}, {"library", lib.file.string()}, {"model_seed", o.model_seed},
                  {"grid_rate_hz", o.grid_rate_hz}, {"threads", o.threads}};

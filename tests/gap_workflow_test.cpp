@@ -1,0 +1,136 @@
+// End to end: the gap workflow on synthetic measured data (issue 12 §4, §5). The flagship case
+// (a CEA ground take-off with the elevons' ground effect hidden, a nominal model without it) on
+// a reduced library, and a null case (noise only). The full library and every entry are in
+// `hongsim gap-eval` (docs/gap.md).
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "gap/gap_eval.h"
+#include "gap/gap_workflow.h"
+#include "gap/synth.h"
+
+namespace hongsim::gap {
+namespace {
+
+const std::filesystem::path kRoot = HONGSIM_SOURCE_DIR;
+
+std::filesystem::path temp_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("hongsim_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  return d;
+}
+
+std::filesystem::path synth(const std::filesystem::path& scenario, const EffectOverlay& truth, std::uint64_t seed,
+                            const std::filesystem::path& out, const std::vector<std::string>& sets = {}) {
+  SynthOptions o;
+  o.scenario = scenario;
+  o.truth_inline = truth;
+  o.seed = seed;
+  o.out_dir = out;
+  o.sets = sets;
+  o.quiet = true;
+  return synthesize(o);
+}
+
+TEST(GapWorkflow, FlagshipTakeoffNamesTheElevonGroundEffectAndShrinksTheHeldOutGap) {
+  const auto dir = temp_dir("gap_flagship");
+  const auto scenario = kRoot / "scenarios" / "takeoff_att_cea_ground.yaml";
+  const EffectOverlay truth = {{"elevon_ground_effect", {{"k", {0.85}}}}};
+  GapOptions o;
+  o.measured = synth(scenario, truth, 11, dir / "measured");
+  o.holdout = synth(scenario, truth, 12, dir / "holdout");
+  o.scenario = scenario;
+  o.model_overlays = {kRoot / "gap" / "examples" / "no_elevon_ground_effect.yaml"};
+  o.entries = {"elevon_ground_effect", "com_offset", "mass_error", "servo_rate_limit"};
+  o.out_dir = dir / "gap";
+  o.quiet = true;
+  o.plots = false;
+  o.selection.bootstrap = 50;
+  const GapResult r = run_gap(o);
+  ASSERT_EQ(r.verdict, "named");
+  ASSERT_EQ(r.named.size(), 1u) << r.json["ranking"].dump();
+  EXPECT_EQ(r.named[0].name, "elevon_ground_effect");
+  EXPECT_NEAR(r.named[0].values[0], 0.85, 0.2 * 0.85);
+  EXPECT_GE(r.shrink, 0.5);
+  EXPECT_EQ(r.json["ranking"][0]["name"], "elevon_ground_effect");
+  // The pitch residual is significant and grows near the ground: its growth peaks below 0.6 m
+  // and has (almost) vanished in the highest fifth of the flight.
+  bool pitch_localised = false;
+  for (const auto& l : r.json["localisation"]) {
+    if (l["channel"] != "pitch") continue;
+    for (const auto& g : l["growth_regimes"]) {
+      if (g["regime"].get<std::string>().rfind("height", 0) != 0) continue;
+      const auto& bins = g["bins"];
+      std::size_t peak = 0;
+      for (std::size_t i = 0; i < bins.size(); ++i)
+        if (bins[i]["growth_ms_over_mean"] > bins[peak]["growth_ms_over_mean"]) peak = i;
+      EXPECT_LT(bins[peak]["to"].get<double>(), 0.6);
+      EXPECT_LT(bins.back()["growth_ms_over_mean"].get<double>(), 0.3 * bins[peak]["growth_ms_over_mean"].get<double>());
+      pitch_localised = true;
+    }
+  }
+  EXPECT_TRUE(pitch_localised) << r.json["localisation"].dump();
+  EXPECT_TRUE(std::filesystem::exists(dir / "gap" / "overlay.yaml"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "gap" / "report.md"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(GapWorkflow, NoiseOnlyGivesNoMissingEffect) {
+  const auto dir = temp_dir("gap_null");
+  const auto scenario = kRoot / "scenarios" / "gap" / "ident_hover_sea.yaml";
+  const std::vector<std::string> sets = {"duration=4"};
+  GapOptions o;
+  o.measured = synth(scenario, {}, 21, dir / "measured", sets);
+  o.scenario = scenario;
+  o.sets = sets;
+  o.entries = {"mass_error", "gyro_bias", "battery_resistance"};
+  o.out_dir = dir / "gap";
+  o.quiet = true;
+  o.plots = false;
+  o.selection.bootstrap = 50;
+  const GapResult r = run_gap(o);
+  EXPECT_EQ(r.verdict, "none") << r.json["statistics"].dump();
+  EXPECT_TRUE(r.named.empty());
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hongsim::gap
+
+namespace hongsim::gap {
+namespace {
+
+// The fast subset of gap-eval (issue 12 §5): one entry, one seed, a short log, the full library.
+TEST(GapEval, FastSubsetNamesAHiddenPayloadFirst) {
+  const auto dir = temp_dir("gap_eval");
+  GapEvalOptions o;
+  o.out_dir = dir;
+  o.entries = {"mass_error"};
+  o.seeds = 1;
+  o.null_cases = 0;
+  o.pairs = false;
+  o.out_of_library = false;
+  o.sets = {"duration=4"};
+  o.bootstrap = 50;
+  o.quiet = true;
+  const nlohmann::json j = run_gap_eval(o);
+  ASSERT_EQ(j["errors"], 0) << j["cases"].dump();
+  const auto& e = j["entries"]["mass_error"];
+  EXPECT_EQ(e["cases"], 1);
+  EXPECT_EQ(e["named_first_rate"], 1.0) << j["cases"].dump();
+  EXPECT_EQ(e["parameter_ok_rate"], 1.0) << j["cases"].dump();
+  EXPECT_GE(e["median_shrink"].get<double>(), 0.5);
+  // Resumable: a second run reads the finished case instead of flying it again.
+  const auto t0 = std::chrono::steady_clock::now();
+  const nlohmann::json again = run_gap_eval(o);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  EXPECT_EQ(again["cases"], j["cases"]);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hongsim::gap
