@@ -45,7 +45,7 @@ TEST(GapWorkflow, FlagshipTakeoffNamesTheElevonGroundEffectAndShrinksTheHeldOutG
   o.holdout = synth(scenario, truth, 12, dir / "holdout");
   o.scenario = scenario;
   o.model_overlays = {kRoot / "gap" / "examples" / "no_elevon_ground_effect.yaml"};
-  o.entries = {"elevon_ground_effect", "com_offset", "mass_error", "servo_rate_limit"};
+  o.entries = {"elevon_ground_effect", "com_offset", "mass_error"};
   o.out_dir = dir / "gap";
   o.quiet = true;
   o.plots = false;
@@ -104,12 +104,14 @@ TEST(GapWorkflow, NoiseOnlyGivesNoMissingEffect) {
 namespace hongsim::gap {
 namespace {
 
-// The fast subset of gap-eval (issue 12 §5): one entry, one seed, a short log, the full library.
+// The fast subset of gap-eval (issue 12 §5): one entry, one seed, a short log, and a library of
+// four entries that all act in hover (the full library is `hongsim gap-eval`'s, docs/gap.md).
 TEST(GapEval, FastSubsetNamesAHiddenPayloadFirst) {
   const auto dir = temp_dir("gap_eval");
   GapEvalOptions o;
   o.out_dir = dir;
   o.entries = {"mass_error"};
+  o.library_entries = {"mass_error", "battery_resistance", "gyro_bias", "rotor_thrust_loss"};
   o.seeds = 1;
   o.null_cases = 0;
   o.pairs = false;

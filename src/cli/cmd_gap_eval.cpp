@@ -11,13 +11,14 @@ void add_gap_eval_command(CLI::App& app) {
                   "null, pair and out-of-library cases; resumable (finished cases are kept)");
   struct Args {
     std::string out = "out/gap_eval";
-    std::vector<std::string> entries, sets;
+    std::vector<std::string> entries, library, sets;
     int seeds = 5, nulls = -1, threads = 2, bootstrap = 100;
     bool no_pairs = false, no_ool = false, quiet = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--out", a->out, "output directory")->capture_default_str();
   cmd->add_option("--entries", a->entries, "only these entries' hidden-effect cases (default: all)");
+  cmd->add_option("--library-entries", a->library, "what gap may name (default: the whole library)");
   cmd->add_option("--seeds", a->seeds, "cases per entry (and per pair / out-of-library case)")->capture_default_str()->check(CLI::Range(0, 1000));
   cmd->add_option("--nulls", a->nulls, "null cases (default: --seeds)")->check(CLI::Range(0, 1000));
   cmd->add_flag("--no-pairs", a->no_pairs, "skip the pair cases");
@@ -30,6 +31,7 @@ void add_gap_eval_command(CLI::App& app) {
     gap::GapEvalOptions o;
     o.out_dir = a->out;
     o.entries = a->entries;
+    o.library_entries = a->library;
     o.seeds = a->seeds;
     o.null_cases = a->nulls;
     o.pairs = !a->no_pairs;

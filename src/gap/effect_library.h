@@ -38,7 +38,7 @@ std::filesystem::path bundled_library_path();
 EffectLibrary load_library(const std::filesystem::path& file);
 
 // An overlay setting the fitted components of `entry` to `values` (fitted_size() numbers, in
-// parameter order) and its held parameters to `held` (the model's values; see below).
+// parameter order); held parameters are left out (they keep the model's values).
 EffectOverlay entry_overlay(const LibraryEntry& entry, const std::vector<double>& values);
 // The entry's absent values for its fitted components, in the same order.
 std::vector<double> absent_values(const LibraryEntry& entry);

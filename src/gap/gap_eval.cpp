@@ -241,6 +241,7 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
       go.scenario = scenario_path(c.scenario);
       go.sets = o.sets;
       go.model_overlays = {nominal_path};
+      go.entries = o.library_entries;
       go.out_dir = dir / "gap";
       go.threads = o.threads;
       go.selection.bootstrap = o.bootstrap;
@@ -266,6 +267,7 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
     const std::string kind = s["kind"];
     if (kind == "entry") {
       auto& e = per_entry[s["hidden"][0].get<std::string>()];
+      if (e.is_null()) e = {{"cases", 0}, {"named_first", 0}, {"parameter_ok", 0}, {"shrinks", nlohmann::json::array()}};
       e["cases"] = e.value("cases", 0) + 1;
       e["named_first"] = e.value("named_first", 0) + (s["named_first"].get<bool>() ? 1 : 0);
       e["parameter_ok"] = e.value("parameter_ok", 0) + (s["parameter_ok"].get<bool>() ? 1 : 0);

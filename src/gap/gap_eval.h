@@ -18,6 +18,7 @@ namespace hongsim::gap {
 struct GapEvalOptions {
   std::filesystem::path out_dir;
   std::vector<std::string> entries;  // hidden-effect cases for these entries (empty: all)
+  std::vector<std::string> library_entries;  // what gap may name (empty: the whole library)
   int seeds = 5;                     // cases per entry
   int null_cases = -1;               // -1: `seeds`
   bool pairs = true, out_of_library = true;

@@ -6,6 +6,7 @@
 #include <map>
 #include <numeric>
 #include <sstream>
+#include <utility>
 
 #include "gap/channels.h"
 #include "gap/effect_library.h"
@@ -160,13 +161,12 @@ GapResult run_gap(const GapOptions& o) {
   const std::filesystem::path work = o.out_dir / "replays";
 
   // The nominal model's values of every library parameter: the baselines.
-  std::vector<Component> comps;
-  {
-    ModelPtr m = load_model(nominal.model);
-    for (const auto& ov : nominal.overlays) apply_overlay_file(m.get(), ov);
-    apply_overlay(m.get(), nominal.effects, "nominal model");
-    comps = components(lib, m.get());
-  }
+  // The nominal model as the flight rig builds it (MJCF, the scenario's overlays and effects,
+  // the --model overlays): where the baselines and the held parameters' values come from.
+  ModelPtr nominal_model = load_model(nominal.model);
+  for (const auto& ov : nominal.overlays) apply_overlay_file(nominal_model.get(), ov);
+  apply_overlay(nominal_model.get(), nominal.effects, "nominal model");
+  const std::vector<Component> comps = components(lib, nominal_model.get());
   const int P = static_cast<int>(comps.size());
   // Probes of each component: a vector component (an offset, a wind, a bias) acts about
   // linearly and gets one secant point half-way to the far end of its range; a scalar entry can
@@ -324,8 +324,9 @@ GapResult run_gap(const GapOptions& o) {
     probe_cost[i] = (r0 - stack(rows_where(channel_residual(y[kNullSeeds + i], y[0]), train), st)).squaredNorm() / floor_ss;
     if (scanned[pr.k]) scans[c.label()].push_back({{"value", pr.value}, {"ms_over_floor", probe_cost[i]}});
     const int j = chosen_probe[pr.k];
-    auto key = [&](std::size_t q) {
-      return probe_cost[q] < ms0 ? probe_cost[q] - 1e300 : std::fabs(probes[q].value - c.baseline);
+    auto key = [&](std::size_t q) {  // improving probes first, by cost; then by nearness
+      const bool improves = probe_cost[q] < ms0;
+      return std::make_pair(improves ? 0 : 1, improves ? probe_cost[q] : std::fabs(probes[q].value - c.baseline));
     };
     if (j < 0 || key(i) < key(j)) chosen_probe[pr.k] = static_cast<int>(i);
   }
@@ -333,8 +334,9 @@ GapResult run_gap(const GapOptions& o) {
     const int i = chosen_probe[k];
     if (i < 0) continue;
     has_sensitivity[k] = true;
-    // r = y_meas - y_model, so d r / d theta = -(y_probe - y_0) / (value - baseline).
-    sp.S.col(k) = -stack(rows_where(channel_residual(y[kNullSeeds + i], y[0]), train), st) / (probes[i].value - comps[k].baseline);
+    // The model's sensitivity d y / d theta: r = y_meas - y(theta) ~ r0 - S dtheta, so the
+    // least-squares fit of r0 by S gives the parameter change dtheta itself.
+    sp.S.col(k) = stack(rows_where(channel_residual(y[kNullSeeds + i], y[0]), train), st) / (probes[i].value - comps[k].baseline);
   }
   sp.groups.assign(lib.entries.size(), {});
   for (int k = 0; k < P; ++k)
@@ -375,7 +377,10 @@ GapResult run_gap(const GapOptions& o) {
   Eigen::VectorXd r_now = r0;
   std::vector<std::string> rejected;  // named by the linear step, refused by the simulator
   const std::vector<std::vector<int>> all_groups = sp.groups;
-  while (true) {
+  // Naming starts only where there is something to explain: the whole residual must be
+  // significant against the floor (the omnibus test before the stepwise ones), else picking the
+  // best of a scan's probes would fit noise.
+  while (p_overall0 < alpha && sp.reference_excess > 0) {
     sp.r = r_now;
     const SelectionStep step = next_entry(sp, chosen, o.selection);
     if (step.entry < 0) break;
@@ -411,6 +416,12 @@ GapResult run_gap(const GapOptions& o) {
     // The linear step only predicts; the simulator decides. An entry whose bounded, nonlinear
     // fit does not remove min_share of the first residual's excess is refused and not tried again.
     const double removed = (r_now.squaredNorm() - r_trial.squaredNorm()) / std::max(sp.reference_excess, 1e-300);
+    if (!o.quiet) {
+      std::fprintf(stderr, "hongsim gap: %s's fit removes %.1f %% of the excess (", lib.entries[step.entry].name.c_str(), 100 * removed);
+      for (std::size_t j = 0; j < use_next.size(); ++j)
+        std::fprintf(stderr, "%s%s %.4g -> %.4g", j ? ", " : "", comps[use_next[j]].label().c_str(), fp.start[j], trial.theta[j]);
+      std::fprintf(stderr, ")\n");
+    }
     if (removed < o.selection.min_share) {
       rejected.push_back(lib.entries[step.entry].name);
       sp.groups[step.entry].clear();
@@ -461,13 +472,10 @@ GapResult run_gap(const GapOptions& o) {
         params[comps[use[j]].label()] = theta_fit[j];
         unc[comps[use[j]].label()] = fit.sigma[j];
       }
-      ModelPtr m = load_model(nominal.model);
-      for (const auto& ov : nominal.overlays) apply_overlay_file(m.get(), ov);
-      apply_overlay(m.get(), nominal.effects, "nominal model");
       for (const auto& p : e.parameters)
         if (!p.fit) {
           const auto [effect, key] = split_param_name(p.key);
-          fitted_overlay[effect][key] = param_vector(m.get(), p.key);
+          fitted_overlay[effect][key] = param_vector(nominal_model.get(), p.key);
         }
       named.push_back({{"name", e.name}, {"parameters", params}, {"uncertainty", unc}, {"confidence", ne.confidence},
                        {"partial_f", s.f}, {"p", s.p}, {"delta_bic", s.delta_bic}});

@@ -87,7 +87,7 @@ SelectionStep test_addition(const Gram& gram, const SelectionProblem& pr, const 
   s.p = f_test_p(s.f, q, std::max(1.0, n_eff - p_after));
   s.delta_bic = n_eff * std::log(std::max(rss_new, 1e-300) / std::max(rss_now, 1e-300)) + q * std::log(n_eff);
   const double excess = pr.reference_excess > 0 ? pr.reference_excess * share : rss_now - floor_ss;
-  s.explained = (rss_now - rss_new) / std::max(excess, 1e-300);
+  s.explained = excess > 0 ? (rss_now - rss_new) / excess : 0.0;  // nothing to explain: nothing explained
   return s;
 }
 

@@ -21,7 +21,7 @@ namespace hongsim::gap {
 // the F tests have n_eff = floor_ss / kappa denominator degrees of freedom.
 struct SelectionProblem {
   Eigen::VectorXd r;                     // N: stacked weighted residual
-  Eigen::MatrixXd S;                     // N x P: d r / d theta, weighted like r
+  Eigen::MatrixXd S;                     // N x P: d y_model / d theta, weighted like r (r ~ S dtheta)
   std::vector<std::vector<int>> groups;  // per entry: its columns of S
   std::vector<int> block;                // per row: bootstrap block (time block) id
   double floor_ss = 1;                   // expected sum of squares of r under the null
