@@ -16,7 +16,10 @@ entries:
     source: BLHeli_32 / AM32 throttle smoothing and PX4 THR_MDL_FAC-era ESCs, time constants of 5-50 ms reported on hobby ESCs; 0-60 ms (issue 12)
     parameters:
       - {key: esc_lag.tau_s, absent: 0, range: [0, 0.06]}
-    experiments: [gap/ident_hover_sea.yaml, gap/ident_hover_cea.yaml]
+    # CEA first: under SEA the lag also filters the once-per-revolution throttle modulation the
+    # cyclic comes from (at 90 rev/s a 15 ms lag passes 1/8.5 of it, 83 deg late), and every
+    # hidden value >= 15 ms drawn on the SEA flight lost the aircraft (docs/gap.md)
+    experiments: [gap/ident_hover_cea.yaml, gap/ident_hover_sea.yaml]
     separates: the climb step's thrust response (U vs rotor_speed) lags; a slow servo only moves the elevons
 
   - name: encoder_delay

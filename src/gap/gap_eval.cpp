@@ -202,9 +202,12 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
     const EvalCase& c = cases[i];
     const auto dir = o.out_dir / "cases" / c.id;
     const auto score_file = dir / "score.json";
-    if (std::filesystem::exists(score_file)) {
-      scores.push_back(nlohmann::json::parse(text_of(score_file)));
-      continue;
+    if (std::filesystem::exists(score_file)) {  // resume: keep a finished case, retry a failed one
+      nlohmann::json done = nlohmann::json::parse(text_of(score_file));
+      if (!done.contains("error")) {
+        scores.push_back(done);
+        continue;
+      }
     }
     if (!o.quiet) std::fprintf(stderr, "hongsim gap-eval: case %zu/%zu %s\n", i + 1, cases.size(), c.id.c_str());
     nlohmann::json s;

@@ -6,7 +6,7 @@
 // parameter error, held-out shrink. Also null cases (noise only), pairs (two effects on
 // different axes) and out-of-library cases (a change to the model's MJCF parameters that no
 // entry models, where the honest answer is "unexplained"). Resumable: a case whose score.json
-// exists is not run again.
+// holds a result is not run again; one that failed is.
 #include <filesystem>
 #include <string>
 #include <vector>
