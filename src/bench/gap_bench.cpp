@@ -21,16 +21,24 @@ nlohmann::json bench_gap(double flight_s, int threads) {
   const double replay_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // The simulated time of the replay: pre-roll (1.5 s weld + 3 s free hover, sim/flight_rig.h) and flight.
   const double simulated_s = 4.5 + flight_s;
-  // Bare mj_step on the same aircraft for the same simulated time, in the same run.
+  // Bare mj_step on the same aircraft for the same simulated time, in the same run, without
+  // contacts (the replay flies; from the model's initial state the bare aircraft would fall
+  // onto the floor and pay for collision detection the replay's contact gating skips).
   ModelPtr m = load_model(s.model);
+  m->opt.disableflags |= mjDSBL_CONTACT;
   DataPtr d(mj_makeData(m.get()));
   const long steps = std::lround(simulated_s / m->opt.timestep);
   const auto t1 = std::chrono::steady_clock::now();
   for (long k = 0; k < steps; ++k) mj_step(m.get(), d.get());
   const double bare_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   const gap::EffectLibrary lib = gap::load_library(gap::bundled_library_path());
-  int components = 0;
-  for (const auto& e : lib.entries) components += e.fitted_size();
+  // Sensitivity replays per entry as `gap` runs them: a scalar entry's range is scanned at 5-6
+  // points (5 counted), a vector entry gets one secant per component.
+  int components = 0, probes = 0;
+  for (const auto& e : lib.entries) {
+    components += e.fitted_size();
+    probes += e.fitted_size() == 1 ? 5 : e.fitted_size();
+  }
   const double per_sim_s = replay_s / flight_s;  // a replay's wall time per second of measured flight
   return {{"scenario", scenario_file.string()},
           {"flight_s", flight_s},
@@ -42,9 +50,10 @@ nlohmann::json bench_gap(double flight_s, int threads) {
           {"ratio_to_bare", replay_s / bare_s},
           {"library_entries", lib.entries.size()},
           {"library_components", components},
+          {"sensitivity_replays", probes},
           {"threads", threads},
-          // Sensitivities: one replay per component, spread over the threads.
-          {"s_per_entry_per_simulated_s", per_sim_s * components / lib.entries.size() / threads}};
+          // The sensitivities' cost, spread over the threads (the fit adds a few replays per named entry).
+          {"s_per_entry_per_simulated_s", per_sim_s * probes / lib.entries.size() / threads}};
 }
 
 }  // namespace hongsim

@@ -74,9 +74,9 @@ void add_bench_command(CLI::App& app) {
     if (!args->no_gap) {
       const nlohmann::json g = bench_gap(5.0, 2);
       std::printf("gap: replay RTF %.1f (bare mj_step %.1f, ratio %.2f); %.2f s per library entry per simulated second "
-                  "(%d components, 2 threads)\n",
+                  "(%d sensitivity replays, 2 threads)\n",
                   g["replay_rtf"].get<double>(), g["bare_mj_step_rtf"].get<double>(), g["ratio_to_bare"].get<double>(),
-                  g["s_per_entry_per_simulated_s"].get<double>(), g["library_components"].get<int>());
+                  g["s_per_entry_per_simulated_s"].get<double>(), g["sensitivity_replays"].get<int>());
       nlohmann::json doc = nlohmann::json::parse(std::ifstream(path));
       doc["gap"] = g;
       io::write_json(path, doc);
