@@ -29,6 +29,7 @@ namespace {
 
 constexpr int kNullSeeds = 3;        // replays of the nominal model for the noise floor
 constexpr double kBlock_s = 1.0;     // bootstrap block and localisation window length
+constexpr int kMaxRefusals = 3;      // entries the fit may refuse before naming stops
 constexpr int kScanPoints = 5;       // a scalar entry's range is probed at 6 points (ends included)
 
 // One fitted component of a library entry.
@@ -425,6 +426,8 @@ GapResult run_gap(const GapOptions& o) {
     if (removed < o.selection.min_share) {
       rejected.push_back(lib.entries[step.entry].name);
       sp.groups[step.entry].clear();
+      // Three refusals say the linear picture has stopped describing this residual.
+      if (static_cast<int>(rejected.size()) >= kMaxRefusals) break;
       continue;
     }
     steps_taken.push_back(step);
