@@ -4,25 +4,20 @@
 // `hongsim gap-eval` (docs/gap.md).
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <chrono>
 #include <filesystem>
 
 #include "gap/gap_eval.h"
 #include "gap/gap_workflow.h"
 #include "gap/synth.h"
+#include "support/scratch_dir.h"
 
 namespace hongsim::gap {
 namespace {
 
-const std::filesystem::path kRoot = HONGSIM_SOURCE_DIR;
+using testing_support::ScratchDir;
 
-std::filesystem::path temp_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("hongsim_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  return d;
-}
+const std::filesystem::path kRoot = HONGSIM_SOURCE_DIR;
 
 std::filesystem::path synth(const std::filesystem::path& scenario, const EffectOverlay& truth, std::uint64_t seed,
                             const std::filesystem::path& out, const std::vector<std::string>& sets = {}) {
@@ -37,7 +32,8 @@ std::filesystem::path synth(const std::filesystem::path& scenario, const EffectO
 }
 
 TEST(GapWorkflow, FlagshipTakeoffNamesTheElevonGroundEffectAndShrinksTheHeldOutGap) {
-  const auto dir = temp_dir("gap_flagship");
+  const ScratchDir scratch("gap_flagship");
+  const auto& dir = scratch.path;
   const auto scenario = kRoot / "scenarios" / "takeoff_att_cea_ground.yaml";
   const EffectOverlay truth = {{"elevon_ground_effect", {{"k", {0.85}}}}};
   GapOptions o;
@@ -76,11 +72,11 @@ TEST(GapWorkflow, FlagshipTakeoffNamesTheElevonGroundEffectAndShrinksTheHeldOutG
   EXPECT_TRUE(pitch_localised) << r.json["localisation"].dump();
   EXPECT_TRUE(std::filesystem::exists(dir / "gap" / "overlay.yaml"));
   EXPECT_TRUE(std::filesystem::exists(dir / "gap" / "report.md"));
-  std::filesystem::remove_all(dir);
 }
 
 TEST(GapWorkflow, NoiseOnlyGivesNoMissingEffect) {
-  const auto dir = temp_dir("gap_null");
+  const ScratchDir scratch("gap_null");
+  const auto& dir = scratch.path;
   const auto scenario = kRoot / "scenarios" / "gap" / "ident_hover_sea.yaml";
   const std::vector<std::string> sets = {"duration=4"};
   GapOptions o;
@@ -95,7 +91,6 @@ TEST(GapWorkflow, NoiseOnlyGivesNoMissingEffect) {
   const GapResult r = run_gap(o);
   EXPECT_EQ(r.verdict, "none") << r.json["statistics"].dump();
   EXPECT_TRUE(r.named.empty());
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
@@ -104,10 +99,13 @@ TEST(GapWorkflow, NoiseOnlyGivesNoMissingEffect) {
 namespace hongsim::gap {
 namespace {
 
+using testing_support::ScratchDir;
+
 // The fast subset of gap-eval (issue 12 §5): one entry, one seed, a short log, and a library of
 // four entries that all act in hover (the full library is `hongsim gap-eval`'s, docs/gap.md).
 TEST(GapEval, FastSubsetNamesAHiddenPayloadFirst) {
-  const auto dir = temp_dir("gap_eval");
+  const ScratchDir scratch("gap_eval");
+  const auto& dir = scratch.path;
   GapEvalOptions o;
   o.out_dir = dir;
   o.entries = {"mass_error"};
@@ -131,7 +129,6 @@ TEST(GapEval, FastSubsetNamesAHiddenPayloadFirst) {
   const nlohmann::json again = run_gap_eval(o);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
   EXPECT_EQ(again["cases"], j["cases"]);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <random>
 #include <sstream>
 
@@ -14,6 +13,7 @@
 #include "io/atomic_file.h"
 #include "io/flight_log.h"
 #include "io/json_file.h"
+#include "io/read_file.h"
 #include "sim/model.h"
 #include "sim/params.h"
 
@@ -71,13 +71,6 @@ bool flight_lost(const std::filesystem::path& log_csv) {
       if (std::fabs(std::remainder(v[i] - sp[i], 2 * M_PI)) > M_PI / 3) return true;
   }
   return false;
-}
-
-std::string text_of(const std::filesystem::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
 }
 
 double median(std::vector<double> v) {
@@ -203,7 +196,7 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
     const auto dir = o.out_dir / "cases" / c.id;
     const auto score_file = dir / "score.json";
     if (std::filesystem::exists(score_file)) {  // resume: keep a finished case, retry a failed one
-      nlohmann::json done = nlohmann::json::parse(text_of(score_file));
+      nlohmann::json done = nlohmann::json::parse(io::read_file(score_file));
       if (!done.contains("error")) {
         scores.push_back(done);
         continue;
