@@ -44,7 +44,7 @@ std::string verdict_line(const nlohmann::json& j) {
 }
 
 void plots(const ReportInputs& in) {
-  const auto& ch = residual_channels();
+  const auto& ch = in.channel_info;
   // Measured vs model before/after, the three most significant channels.
   std::vector<io::PlotSpec> panels;
   for (std::size_t i = 0; i < in.channels.size() && i < 3; ++i) {

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gap/channels.h"
 #include "gap/localise.h"
 
 namespace hongsim::gap {
@@ -27,6 +28,7 @@ struct ReportInputs {
   std::vector<LocalisedChannel> localised;
   std::vector<double> test_grid;      // held-out data: time and channels (rows x channels)
   Eigen::MatrixXd measured, before, after;
+  std::vector<ChannelInfo> channel_info;  // the experiment's channels
   std::vector<int> channels;          // channels to plot, most significant first
   bool plots = true;
 };

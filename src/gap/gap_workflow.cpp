@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <sstream>
 #include <utility>
@@ -11,13 +12,12 @@
 #include "gap/channels.h"
 #include "gap/effect_library.h"
 #include "gap/fit.h"
+#include "gap/flight_experiment.h"
 #include "gap/gap_report.h"
 #include "gap/localise.h"
-#include "gap/measured_log.h"
 #include "gap/replay.h"
 #include "gap/statistics.h"
 #include "io/json_file.h"
-#include "sim/metrics.h"
 #include "sim/model.h"
 #include "sim/params.h"
 #include "sim/progress.h"
@@ -27,7 +27,7 @@
 namespace hongsim::gap {
 namespace {
 
-constexpr int kNullSeeds = 3;        // replays of the nominal model for the noise floor
+constexpr int kNullRecords = 3;      // records the nominal model makes for the noise floor
 constexpr double kBlock_s = 1.0;     // bootstrap block and localisation window length
 constexpr int kMaxRefusals = 3;      // entries the fit may refuse before naming stops
 constexpr int kScanPoints = 5;       // a scalar entry's range is probed at 6 points (ends included)
@@ -115,9 +115,8 @@ struct Gap {
   std::map<std::string, double> rms;    // physical units
   double excess = 0;
 };
-Gap gap_of(const Eigen::MatrixXd& resid, const std::vector<ChannelStats>& st) {
+Gap gap_of(const Eigen::MatrixXd& resid, const std::vector<ChannelStats>& st, const std::vector<ChannelInfo>& ch) {
   Gap g;
-  const auto& ch = residual_channels();
   double weights = 0;
   for (std::size_t c = 0; c < st.size(); ++c) {
     if (!st[c].active) continue;
@@ -131,10 +130,10 @@ Gap gap_of(const Eigen::MatrixXd& resid, const std::vector<ChannelStats>& st) {
   return g;
 }
 
-nlohmann::json metrics_json(const io::FlightLog& log, const Scenario& s) {
-  nlohmann::json j = nlohmann::json::object();
-  for (const auto& m : compute_metrics(log, s.metrics)) j[m.id] = std::isnan(m.value) ? nlohmann::json() : nlohmann::json(m.value);
-  return j;
+std::unique_ptr<Experiment> make_experiment(const GapOptions& o, const EffectOverlay& model_overlay) {
+  Scenario s = load_scenario(o.scenario, o.sets);
+  s.effects = merge_overlays(s.effects, model_overlay);
+  return std::make_unique<FlightExperiment>(std::move(s));
 }
 
 }  // namespace
@@ -142,7 +141,6 @@ nlohmann::json metrics_json(const io::FlightLog& log, const Scenario& s) {
 GapResult run_gap(const GapOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
   if (o.out_dir.empty()) throw std::runtime_error("gap: no output directory");
-  const Scenario scenario = load_scenario(o.scenario, o.sets);
   EffectLibrary lib = load_library(o.library.empty() ? bundled_library_path() : o.library);
   if (!o.entries.empty()) {
     std::vector<LibraryEntry> kept;
@@ -151,22 +149,21 @@ GapResult run_gap(const GapOptions& o) {
   }
   EffectOverlay model_overlay;
   for (const auto& f : o.model_overlays) model_overlay = merge_overlays(model_overlay, read_overlay_file(f));
-  Scenario nominal = scenario;
-  nominal.effects = merge_overlays(scenario.effects, model_overlay);
+  const std::unique_ptr<Experiment> experiment = make_experiment(o, model_overlay);
+  const Experiment& ex = *experiment;
+  const auto& ch = ex.channels();
+  const int C = static_cast<int>(ch.size());
 
-  const io::FlightLog measured = read_measured_log(o.measured, scenario.duration_s);
+  const io::FlightLog measured = ex.read_record(o.measured);
   const bool have_holdout = !o.holdout.empty();
   io::FlightLog holdout;
-  if (have_holdout) holdout = read_measured_log(o.holdout, scenario.duration_s);
+  if (have_holdout) holdout = ex.read_record(o.holdout);
   std::filesystem::create_directories(o.out_dir);
   const std::filesystem::path work = o.out_dir / "replays";
 
-  // The nominal model's values of every library parameter: the baselines.
-  // The nominal model as the flight rig builds it (MJCF, the scenario's overlays and effects,
-  // the --model overlays): where the baselines and the held parameters' values come from.
-  ModelPtr nominal_model = load_model(nominal.model);
-  for (const auto& ov : nominal.overlays) apply_overlay_file(nominal_model.get(), ov);
-  apply_overlay(nominal_model.get(), nominal.effects, "nominal model");
+  // The nominal model (the experiment's model with the --model overlays): where the library's
+  // baselines and the held parameters' values come from.
+  ModelPtr nominal_model = ex.nominal_model();
   const std::vector<Component> comps = components(lib, nominal_model.get());
   const int P = static_cast<int>(comps.size());
   // Probes of each component: a vector component (an offset, a wind, a bias) acts about
@@ -190,8 +187,8 @@ GapResult run_gap(const GapOptions& o) {
     }
   }
 
-  const std::vector<double> grid = comparison_grid(measured, 0.0, o.grid_rate_hz);
-  const Eigen::MatrixXd y_meas = channel_matrix(measured, grid);
+  const std::vector<double> grid = ex.grid(measured, o.grid_rate_hz);
+  const Eigen::MatrixXd y_meas = ex.data_channels(measured, grid);
   std::vector<bool> train(grid.size(), true);
   if (!have_holdout) {
     const double cut = grid.front() + (1 - o.holdout_fraction) * (grid.back() - grid.front());
@@ -200,37 +197,42 @@ GapResult run_gap(const GapOptions& o) {
   std::vector<bool> test(grid.size());
   for (std::size_t r = 0; r < grid.size(); ++r) test[r] = !train[r];
 
-  // 1. Compare: nominal replays (noise floor) and the sensitivity replays, all in parallel.
-  const int n_runs = kNullSeeds + static_cast<int>(probes.size());
-  std::vector<Eigen::MatrixXd> y(n_runs);
+  // 1. Compare. Runs, all in parallel: the nominal model (0), the noise floor's records made by
+  // the nominal model with other seeds (1..kNullRecords), and the sensitivity probes.
+  const int n_runs = 1 + kNullRecords + static_cast<int>(probes.size());
+  const int first_probe = 1 + kNullRecords;
+  std::vector<Eigen::MatrixXd> y(n_runs);        // model channels on the measured grid
+  std::vector<io::FlightLog> null_records(kNullRecords);
   std::vector<std::string> run_error(n_runs);
-  io::FlightLog nominal_log;
-  Progress progress("hongsim gap: replays (nominal, floor, sensitivities)", n_runs, o.quiet);
+  Experiment::ModelRun nominal_run;
+  Progress progress("hongsim gap: " + ex.kind() + " replays (nominal, floor, sensitivities)", n_runs, o.quiet);
   run_parallel(n_runs, o.threads, [&](int i) {
-    const std::uint64_t seed = o.model_seed + (i < kNullSeeds ? i : 0);
-    EffectOverlay extra;
-    if (i >= kNullSeeds) {
-      const Probe& pr = probes[i - kNullSeeds];
-      extra = overlay_for(comps, {pr.k}, {pr.value});
-    }
+    const auto dir = work / std::to_string(i);
     try {
-      const io::FlightLog log = replay(nominal, extra, seed, work / std::to_string(i));
-      y[i] = channel_matrix(log, grid);
-      if (i == 0) nominal_log = log;
+      if (i == 0) {
+        nominal_run = ex.run_model({}, o.model_seed, dir);
+        y[0] = ex.model_channels(nominal_run, measured, grid);
+      } else if (i < first_probe) {
+        null_records[i - 1] = ex.simulate({}, o.model_seed + i, dir);
+      } else {
+        const Probe& pr = probes[i - first_probe];
+        const auto run = ex.run_model(overlay_for(comps, {pr.k}, {pr.value}), o.model_seed, dir);
+        y[i] = ex.model_channels(run, measured, grid);
+      }
     } catch (const std::exception& e) {
-      if (i < kNullSeeds) throw;
+      if (i < first_probe) throw;
       run_error[i] = e.what();
     }
     progress.advance();
   });
 
-  // Noise floor per channel from the model-vs-model differences.
-  const auto& ch = residual_channels();
-  const int C = static_cast<int>(ch.size());
+  // Noise floor per channel: the nominal model against records it made itself.
   std::vector<ChannelStats> st(C);
-  std::vector<Eigen::MatrixXd> null_diffs;
-  for (int a = 0; a < kNullSeeds; ++a)
-    for (int b = a + 1; b < kNullSeeds; ++b) null_diffs.push_back(rows_where(channel_residual(y[a], y[b]), train));
+  std::vector<Eigen::MatrixXd> null_diffs(kNullRecords);
+  run_parallel(kNullRecords, o.threads, [&](int k) {
+    const io::FlightLog& rec = null_records[k];
+    null_diffs[k] = rows_where(experiment_residual(ch, ex.data_channels(rec, grid), ex.model_channels(nominal_run, rec, grid)), train);
+  });
   for (int c = 0; c < C; ++c) {
     double ms = 0, ne = 0;
     for (const auto& d : null_diffs) { ms += mean_square(d.col(c)); ne += effective_samples(d.col(c)); }
@@ -261,7 +263,7 @@ GapResult run_gap(const GapOptions& o) {
   const double kappa = active.size() / m_eff;
   const double n_eff_stack = floor_ss / kappa;
 
-  const Eigen::MatrixXd resid0 = channel_residual(y_meas, y[0]);
+  const Eigen::MatrixXd resid0 = experiment_residual(ch, y_meas, y[0]);
   const Eigen::MatrixXd resid0_train = rows_where(resid0, train);
   const Eigen::VectorXd r0 = stack(resid0_train, st);
   const double n_rows = static_cast<double>(r0.size());
@@ -295,7 +297,7 @@ GapResult run_gap(const GapOptions& o) {
   std::vector<double> grid_train;
   for (std::size_t r = 0; r < grid.size(); ++r)
     if (train[r]) grid_train.push_back(grid[r]);
-  const std::vector<Regressor> regressors = regime_regressors(measured, grid_train);
+  const std::vector<Regressor> regressors = ex.regressors(measured, grid_train);
   nlohmann::json localisation = nlohmann::json::array();
   std::vector<LocalisedChannel> localised;
   for (int c : significant) {
@@ -318,11 +320,11 @@ GapResult run_gap(const GapOptions& o) {
   for (std::size_t i = 0; i < probes.size(); ++i) {
     const Probe& pr = probes[i];
     const Component& c = comps[pr.k];
-    if (!run_error[kNullSeeds + i].empty()) {
-      failed_runs.push_back({{"parameter", c.label()}, {"value", pr.value}, {"error", run_error[kNullSeeds + i]}});
+    if (!run_error[first_probe + i].empty()) {
+      failed_runs.push_back({{"parameter", c.label()}, {"value", pr.value}, {"error", run_error[first_probe + i]}});
       continue;
     }
-    probe_cost[i] = (r0 - stack(rows_where(channel_residual(y[kNullSeeds + i], y[0]), train), st)).squaredNorm() / floor_ss;
+    probe_cost[i] = (r0 - stack(rows_where(experiment_residual(ch, y[first_probe + i], y[0]), train), st)).squaredNorm() / floor_ss;
     if (scanned[pr.k]) scans[c.label()].push_back({{"value", pr.value}, {"ms_over_floor", probe_cost[i]}});
     const int j = chosen_probe[pr.k];
     auto key = [&](std::size_t q) {  // improving probes first, by cost; then by nearness
@@ -337,7 +339,7 @@ GapResult run_gap(const GapOptions& o) {
     has_sensitivity[k] = true;
     // The model's sensitivity d y / d theta: r = y_meas - y(theta) ~ r0 - S dtheta, so the
     // least-squares fit of r0 by S gives the parameter change dtheta itself.
-    sp.S.col(k) = stack(rows_where(channel_residual(y[kNullSeeds + i], y[0]), train), st) / (probes[i].value - comps[k].baseline);
+    sp.S.col(k) = stack(rows_where(experiment_residual(ch, y[first_probe + i], y[0]), train), st) / (probes[i].value - comps[k].baseline);
   }
   sp.groups.assign(lib.entries.size(), {});
   for (int k = 0; k < P; ++k)
@@ -362,11 +364,11 @@ GapResult run_gap(const GapOptions& o) {
   // the loop, and the next step is taken on what that fit leaves.
   std::atomic<int> fit_calls{0};
   int fit_replays = 0;
-  auto evaluate = [&](const std::vector<int>& use_k, const std::vector<double>& theta, io::FlightLog* log_out) {
+  auto evaluate = [&](const std::vector<int>& use_k, const std::vector<double>& theta, Experiment::ModelRun* run_out) {
     const int id = fit_calls++;
-    io::FlightLog log = replay(nominal, overlay_for(comps, use_k, theta), o.model_seed, work / ("fit" + std::to_string(id)));
-    Eigen::VectorXd r = stack(rows_where(channel_residual(y_meas, channel_matrix(log, grid)), train), st);
-    if (log_out) *log_out = std::move(log);
+    Experiment::ModelRun run = ex.run_model(overlay_for(comps, use_k, theta), o.model_seed, work / ("fit" + std::to_string(id)));
+    Eigen::VectorXd r = stack(rows_where(experiment_residual(ch, y_meas, ex.model_channels(run, measured, grid)), train), st);
+    if (run_out) *run_out = std::move(run);
     return r;
   };
   GapResult result;
@@ -374,7 +376,7 @@ GapResult run_gap(const GapOptions& o) {
   std::vector<int> chosen, use;  // entries named, their components
   std::vector<double> theta_fit;
   FitResult fit;
-  io::FlightLog fitted_log = nominal_log;
+  Experiment::ModelRun fitted_run = nominal_run;
   Eigen::VectorXd r_now = r0;
   std::vector<std::string> rejected;  // named by the linear step, refused by the simulator
   const std::vector<std::vector<int>> all_groups = sp.groups;
@@ -411,8 +413,8 @@ GapResult run_gap(const GapOptions& o) {
                    chosen_next.size(), lib.entries[step.entry].name.c_str(), use_next.size());
     const FitResult trial = fit_parameters(fp);
     fit_replays += trial.evaluations;
-    io::FlightLog trial_log;
-    const Eigen::VectorXd r_trial = evaluate(use_next, trial.theta, &trial_log);
+    Experiment::ModelRun trial_run;
+    const Eigen::VectorXd r_trial = evaluate(use_next, trial.theta, &trial_run);
     ++fit_replays;
     // The linear step only predicts; the simulator decides. An entry whose bounded, nonlinear
     // fit does not remove min_share of the first residual's excess is refused and not tried again.
@@ -436,7 +438,7 @@ GapResult run_gap(const GapOptions& o) {
     fit = trial;
     theta_fit = trial.theta;
     r_now = r_trial;
-    fitted_log = std::move(trial_log);
+    fitted_run = std::move(trial_run);
   }
   sp.groups = all_groups;
   // Confidence: how often the bootstrap keeps each decision of the final model.
@@ -445,7 +447,6 @@ GapResult run_gap(const GapOptions& o) {
     contribution[comps[use[j]].entry] += sp.S.col(use[j]) * (theta_fit[j] - comps[use[j]].baseline);
   sp.r = r_now;
   const std::vector<double> confidence = bootstrap_confidence(sp, chosen, contribution, o.selection);
-  const Eigen::MatrixXd y_fit_grid = channel_matrix(fitted_log, grid);
   const double ms1 = r_now.squaredNorm() / floor_ss;
   const double p_overall1 = f_test_p(ms1, n_eff_stack, n_eff_floor);
 
@@ -534,29 +535,22 @@ GapResult run_gap(const GapOptions& o) {
                             {"why", lib.entries[a].separates + " / " + lib.entries[b].separates}});
     }
 
-  // 5. Shrink, on data the fit never saw.
-  Eigen::MatrixXd before, after;
+  // 5. Shrink, on data the fit never saw: the held-out record, or the measured one's last part.
   std::vector<double> test_grid;
-  io::FlightLog test_measured, test_before = nominal_log, test_after = fitted_log;
-  Eigen::MatrixXd y_test_meas, y_test_before, y_test_after;
+  const io::FlightLog& test_measured = have_holdout ? holdout : measured;
   if (have_holdout) {
-    test_grid = comparison_grid(holdout, 0.0, o.grid_rate_hz);
-    test_measured = holdout;
-    y_test_meas = channel_matrix(holdout, test_grid);
-    // The held-out flight is the same experiment, so the model's replays are the same ones.
-    y_test_before = channel_matrix(nominal_log, test_grid);
-    y_test_after = channel_matrix(fitted_log, test_grid);
+    test_grid = ex.grid(holdout, o.grid_rate_hz);
   } else {
     for (std::size_t r = 0; r < grid.size(); ++r)
       if (test[r]) test_grid.push_back(grid[r]);
-    test_measured = measured;
-    y_test_meas = rows_where(y_meas, test);
-    y_test_before = rows_where(y[0], test);
-    y_test_after = rows_where(y_fit_grid, test);
   }
-  before = channel_residual(y_test_meas, y_test_before);
-  after = channel_residual(y_test_meas, y_test_after);
-  const Gap gap_before = gap_of(before, st), gap_after = gap_of(after, st);
+  // The held-out flight is the same experiment, so the model's runs serve it as they are.
+  const Eigen::MatrixXd y_test_meas = ex.data_channels(test_measured, test_grid);
+  const Eigen::MatrixXd y_test_before = ex.model_channels(nominal_run, test_measured, test_grid);
+  const Eigen::MatrixXd y_test_after = ex.model_channels(fitted_run, test_measured, test_grid);
+  const Eigen::MatrixXd before = experiment_residual(ch, y_test_meas, y_test_before);
+  const Eigen::MatrixXd after = experiment_residual(ch, y_test_meas, y_test_after);
+  const Gap gap_before = gap_of(before, st, ch), gap_after = gap_of(after, st, ch);
   result.shrink = gap_before.excess > 0 ? 1 - gap_after.excess / gap_before.excess : 0.0;
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
@@ -575,9 +569,9 @@ GapResult run_gap(const GapOptions& o) {
   j["shrink"] = result.shrink;
   j["overlay"] = overlay_path.string();
   j["holdout"] = have_holdout ? o.holdout.string() : "last " + std::to_string(o.holdout_fraction) + " of the measured log";
-  j["metrics"] = {{"measured", metrics_json(test_measured, scenario)},
-                  {"before", metrics_json(test_before, scenario)},
-                  {"after", metrics_json(test_after, scenario)}};
+  j["experiment"] = ex.kind();
+  j["metrics"] = {{"measured", ex.metrics(test_measured)}, {"before", ex.metrics(nominal_run.log)},
+                  {"after", ex.metrics(fitted_run.log)}};
   j["channels"] = channels_json;
   j["localisation"] = localisation;
   j["statistics"] = {{"alpha", alpha}, {"rows", n_rows}, {"effective_samples", n_eff_stack},
@@ -609,6 +603,7 @@ GapResult run_gap(const GapOptions& o) {
   ri.out_dir = o.out_dir;
   ri.json = j;
   ri.ranked = ranked;
+  ri.channel_info = ch;
   ri.localised = localised;
   ri.test_grid = test_grid;
   ri.measured = y_test_meas;
