@@ -89,6 +89,7 @@ void FlightSoftware::reset(double t0) {
   for (RateTimer* t : {&imu_timer_, &position_timer_, &attitude_timer_, &rate_timer_}) t->reset();
   rate_sp_B_.setZero();
   gyro_B_.setZero();
+  accel_B_.setZero();
   gyro_bias_estimate_B_ = Eigen::Vector3d(imu_.gyro_bias());
   telemetry_ = FswTelemetry{};
   start_altitude_ = std::nan("");
@@ -200,6 +201,7 @@ void FlightSoftware::step(Simulation& sim) {
     const ImuSample s = imu_.sample(d->sensordata + gyro_adr_, d->sensordata + accel_adr_, t);
     // The EKF has converged on the turn-on gyro bias: subtract it (its walk remains).
     gyro_B_ = Eigen::Vector3d(s.w_B_rad_s) - gyro_bias_estimate_B_;
+    accel_B_ = Eigen::Vector3d(s.a_B_m_s2);
     estimator_.on_gyro(gyro_B_);
   }
   if (position_timer_.due(t)) run_position(t);

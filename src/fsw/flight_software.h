@@ -64,6 +64,10 @@ class FlightSoftware {
   const TrajectorySetpoint& setpoint() const { return setpoint_; }
   double flight_time(double t) const { return t - t0_; }
   double hover_thrust_n() const { return mass_ * control::kOneG; }
+  // The IMU as the rate loop last read it (PX4's vehicle_angular_velocity: the gyro minus the
+  // converged turn-on bias, so an uncalibrated offset remains) and the raw accelerometer.
+  const Eigen::Vector3d& gyro_B() const { return gyro_B_; }
+  const Eigen::Vector3d& accel_B() const { return accel_B_; }
 
  private:
   void read_truth(const Simulation& sim, double t);
@@ -90,6 +94,7 @@ class FlightSoftware {
   RateTimer imu_timer_, position_timer_, attitude_timer_, rate_timer_;
   Eigen::Vector3d rate_sp_B_{0, 0, 0};
   Eigen::Vector3d gyro_B_{0, 0, 0};
+  Eigen::Vector3d accel_B_{0, 0, 0};
   Eigen::Vector3d gyro_bias_estimate_B_{0, 0, 0};  // turn-on bias, as a converged EKF knows it
   TrajectorySetpoint setpoint_;
   FswTelemetry telemetry_;

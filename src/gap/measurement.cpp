@@ -38,6 +38,13 @@ io::FlightLog measure(const io::FlightLog& truth, const MeasurementNoise& nz, st
     out.columns.push_back(name);
     out.data.push_back(truth.column(name));
   }
+  if (nz.imu_readings && truth.has_column("imu_gyro_x")) {
+    const char* axes[] = {"x", "y", "z"};
+    for (const char* a : axes) {
+      col(out, std::string("rate_") + a) = truth.column(std::string("imu_gyro_") + a);
+      col(out, std::string("acc_") + a) = truth.column(std::string("imu_acc_") + a);
+    }
+  }
   const std::size_t n = out.rows();
   std::mt19937_64 rng(seed ^ 0x6d656173ULL);  // "meas": independent of the flight's own noise
   std::normal_distribution<double> normal(0.0, 1.0);

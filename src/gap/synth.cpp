@@ -25,7 +25,7 @@ std::filesystem::path synthesize(const SynthOptions& o) {
   ro.quiet = o.quiet;
   ro.plots = false;
   const RunResult r = run_scenario(flown, ro);
-  const io::FlightLog measured = measure(io::read_flight_log(r.log_csv), MeasurementNoise{}, o.seed);
+  const io::FlightLog measured = measure(io::read_flight_log(r.log_csv), o.noise, o.seed);
   const auto log_csv = o.out_dir / "log.csv";
   write_measured_log(log_csv, measured);
 
@@ -34,11 +34,12 @@ std::filesystem::path synthesize(const SynthOptions& o) {
   side["scenario"] = s.file.string();
   side["name"] = s.name;
   side["columns"] = measured.columns;
-  const MeasurementNoise nz;
+  const MeasurementNoise& nz = o.noise;
   side["measurement"] = {{"mocap_rate_hz", nz.mocap_rate_hz}, {"position_sigma_m", nz.position_sigma_m},
                          {"attitude_sigma_rad", nz.attitude_sigma_rad}, {"velocity_sigma_m_s", nz.velocity_sigma_m_s},
                          {"encoder_bits", nz.encoder_bits}, {"battery_v_sigma", nz.battery_v_sigma},
                          {"battery_a_sigma", nz.battery_a_sigma}};
+  if (nz.imu_readings) side["measurement"]["imu_readings"] = true;
   side["rows"] = measured.rows();
   io::write_json(o.out_dir / "log.json", side);
 

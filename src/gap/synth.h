@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "gap/measurement.h"
 #include "sim/model_overlay.h"
 
 namespace hongsim::gap {
@@ -18,6 +19,7 @@ struct SynthOptions {
   EffectOverlay truth_inline;          // further hidden effects (gap-eval)
   std::uint64_t seed = 1;
   std::filesystem::path out_dir;
+  MeasurementNoise noise;              // how the aircraft logs it
   bool quiet = false;
 };
 

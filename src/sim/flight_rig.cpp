@@ -15,9 +15,6 @@
 #include "sim/params.h"
 
 namespace hongsim {
-namespace {
-
-constexpr double kDeg = M_PI / 180;
 
 ModelPtr scenario_model(const Scenario& s) {
   ModelPtr model = load_model(s.model);
@@ -25,6 +22,10 @@ ModelPtr scenario_model(const Scenario& s) {
   apply_overlay(model.get(), s.effects, s.file.string() + ": effects");
   return model;
 }
+
+namespace {
+
+constexpr double kDeg = M_PI / 180;
 
 // Rotation of the standing pose (body x along world x, tail down) to NED yaw `yaw_deg`.
 Eigen::Quaterniond start_attitude_W(double yaw_deg) {
@@ -90,6 +91,8 @@ void apply_stand_result(const std::filesystem::path& file, PluginConfig& c) {
   c["gamma0_deg"] = need(*best, "gamma0_deg");
 }
 
+}  // namespace
+
 PluginConfig scenario_mixer_config(const mjModel* m, const Scenario& s) {
   PluginConfig c = plugin_config_from_model(m, "mixer.");
   if (!s.mixer_from_stand.empty()) apply_stand_result(s.mixer_from_stand, c);
@@ -106,7 +109,17 @@ PluginConfig scenario_mixer_config(const mjModel* m, const Scenario& s) {
   return out;
 }
 
-}  // namespace
+FanWind scenario_fans(const Scenario& s, double t0) {
+  FanWind fans;
+  for (const FanSpec& f : s.fans) {
+    FanJet jet = calibrated_fan_jet(f.position_W, f.direction_W, f.diameter, f.speed_at_1m, 1.0);
+    jet.t_on_s = f.on_s <= 0 ? 0.0 : t0 + f.on_s;  // on at flight time 0: blowing through the pre-roll
+    jet.t_off_s = t0 + f.off_s;
+    jet.ramp_s = f.ramp_s;
+    fans.add(jet);
+  }
+  return fans;
+}
 
 FlightRig::FlightRig(const Scenario& s, std::uint64_t seed) : sim_(scenario_model(s), s.name) {
   mjModel* m = sim_.mutable_model();
@@ -117,13 +130,7 @@ FlightRig::FlightRig(const Scenario& s, std::uint64_t seed) : sim_(scenario_mode
   idle_ = has_param(m, "mixer.C0") ? param(m, "mixer.C0") : 0.1;
   hold_weld_ = held_ ? require_id(m, mjOBJ_EQUALITY, "hold") : -1;
 
-  for (const FanSpec& f : s.fans) {
-    FanJet jet = calibrated_fan_jet(f.position_W, f.direction_W, f.diameter, f.speed_at_1m, 1.0);
-    jet.t_on_s = f.on_s <= 0 ? 0.0 : t0_ + f.on_s;  // on at flight time 0: blowing through the pre-roll
-    jet.t_off_s = t0_ + f.off_s;
-    jet.ramp_s = f.ramp_s;
-    fans_.add(jet);
-  }
+  fans_ = scenario_fans(s, t0_);
   sim_.set_wind(&fans_);
 
   FlightSoftwareConfig cfg;

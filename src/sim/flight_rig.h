@@ -17,6 +17,14 @@
 
 namespace hongsim {
 
+// The pieces of a flight that do not depend on the flight software, for hosts that drive the
+// model otherwise (gap/equation_error.h): the model with the scenario's overlays and inline
+// effects; the mixer plugin's configuration (model <custom>, stand result, scenario); the
+// scenario's fans with flight time 0 at simulation time t0.
+ModelPtr scenario_model(const Scenario& s);
+PluginConfig scenario_mixer_config(const mjModel* m, const Scenario& s);
+FanWind scenario_fans(const Scenario& s, double t0);
+
 class FlightRig {
  public:
   // Throws std::runtime_error (naming the scenario file) on bad input.

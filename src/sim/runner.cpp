@@ -29,7 +29,11 @@ constexpr double kDeg = M_PI / 180;
 
 // Extra log columns beyond DESIGN §7 (readers accept extra columns).
 const std::vector<std::string> kExtraColumns = {"elevon_saturated", "landed", "rotor_thrust1", "rotor_thrust2",
-                                                "wind_x", "wind_y", "wind_z"};
+                                                "wind_x", "wind_y", "wind_z",
+                                                // The IMU as the flight software read it (rate_*,
+                                                // acc_* are MuJoCo's noise-free sensors).
+                                                "imu_gyro_x", "imu_gyro_y", "imu_gyro_z",
+                                                "imu_acc_x", "imu_acc_y", "imu_acc_z"};
 
 void write_sidecar(const Scenario& s, const RunOptions& o, const FlightRig& rig, std::uint64_t seed,
                    const std::string& status, const std::string& message) {
@@ -169,6 +173,8 @@ RunResult run_scenario(const Scenario& s, const RunOptions& o) {
       row[c++] = tm.landed;
       for (int i = 0; i < 2; ++i) row[c++] = sim.rotor_aero().telemetry(d, i)[RotorAeroTelemetry::kThrust];
       for (int i = 0; i < 3; ++i) row[c++] = wind[i];
+      for (int i = 0; i < 3; ++i) row[c++] = fsw.gyro_B()[i];
+      for (int i = 0; i < 3; ++i) row[c++] = fsw.accel_B()[i];
       log.write_row(row.data());
       ++rows;
       saturated_rows += saturated;
