@@ -108,13 +108,13 @@ double spread(const Eigen::MatrixXd& y, int c) {
   return std::sqrt(std::max(0.0, s.rms * s.rms - s.mean * s.mean));
 }
 
-// Numbers seen on this build (seed 7, 783 rows), residual rms vs the measured channel's std:
-//   eq_acc     x 0.046 vs 0.30, y 0.058 vs 0.058 (no signal in hover), z 0.084 vs 0.24 m/s^2;
+// Numbers seen on this build (seed 7, 782 rows), residual rms vs the measured channel's std:
+//   eq_acc     x 0.050 vs 0.30, y 0.067 vs 0.068 (no signal in hover), z 0.089 vs 0.24 m/s^2;
 //              means +0.008 -0.009 +0.029 (the accelerometer's turn-on bias, sigma 0.02).
-//   eq_alpha   x 0.37 vs 0.57, y 0.95 vs 5.7, z 0.37 vs 0.53 rad/s^2; means < 0.035. The floor
+//   eq_alpha   x 0.33 vs 0.54, y 0.86 vs 5.7, z 0.29 vs 0.45 rad/s^2; means < 0.035. The floor
 //              is the gyro's white noise differenced over w (6.3e-3 rad/s * sqrt 2 / 0.04 s =
 //              0.22) plus the once-per-rev vibration the log's samples alias.
-//   eq_gyro    0.024 / 0.021 / 0.022 rad/s (the mocap rate: 0.1 deg over a +-50 ms fit, ~0.016,
+//   eq_gyro    0.027 / 0.022 / 0.026 rad/s (the mocap rate: 0.1 deg over a +-50 ms fit, ~0.016,
 //              plus the gyro's noise); means < 5e-4 (the EKF has removed the turn-on bias).
 // Tolerances: about twice those levels; the channels that carry a signal (acc x, z; alpha y)
 // also have to be explained to half their spread.
@@ -174,9 +174,10 @@ TEST_F(GapEquationError, GyroOffsetShowsInTheRateChannelAndTheSameOffsetRemovesI
 }
 
 // A 1 ms AS5600 filter delay turns the cyclic's moment by omega tau = 32 deg at 90 rev/s. Seen:
-// alpha rms x/y/z null 0.37/0.95/0.37, before 0.61/3.02/0.69, after 0.57/1.24/0.67 rad/s^2;
-// the mean square over the null's, summed over the three: 8.8 before, 1.1 after (87 % gone).
-// What is left is roll, -0.6 rad/s^2 at 2.5-3.5 s, before and after alike (see the report).
+// alpha rms x/y/z null 0.33/0.86/0.29, before 0.59/2.94/0.64, after 0.55/1.06/0.63 rad/s^2;
+// the mean square over the null's, summed over the three: 8.45 before, 0.89 after (89 % gone).
+// What is left is mostly roll, -0.6 rad/s^2 at 2.5-3.5 s (the cyclic amplitude at its 0.1
+// limit), before and after alike; it depends on command_row_lag_s (open).
 TEST_F(GapEquationError, EncoderDelayShowsInTheAngularAccelerationAndTheSameDelayRemovesIt) {
   const Eigen::MatrixXd null = residual("null");
   const Eigen::MatrixXd before = residual("encoder");
@@ -209,6 +210,7 @@ TEST_F(GapEquationError, SameInputsGiveBitIdenticalMatrices) {
   ASSERT_EQ(a.cols(), b.cols());
   EXPECT_EQ(0, std::memcmp(a.data(), b.data(), sizeof(double) * a.size()));
 }
+
 
 }  // namespace
 }  // namespace hongsim::gap

@@ -46,6 +46,23 @@ double interp(const std::vector<double>& t, const std::vector<double>& y, double
   return y[cursor] + u * (y[cursor + 1] - y[cursor]);
 }
 
+// Mean over [a, b] of the linear interpolant through (t, y): the measured side's window mean,
+// so a row at the window's edge counts as much as the interval it stands for (the model's mean
+// is over the same interval, step by step). Requires t.front() <= a < b <= t.back().
+double interpolant_mean(const std::vector<double>& t, const std::vector<double>& y, double a, double b) {
+  std::size_t j = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), a) - t.begin());
+  j = j == 0 ? 0 : j - 1;
+  double integral = 0;
+  for (; j + 1 < t.size() && t[j] < b; ++j) {
+    const double lo = std::max(a, t[j]), hi = std::min(b, t[j + 1]);
+    if (hi <= lo) continue;
+    const double slope = (y[j + 1] - y[j]) / (t[j + 1] - t[j]);
+    const double y_lo = y[j] + slope * (lo - t[j]), y_hi = y[j] + slope * (hi - t[j]);
+    integral += 0.5 * (y_lo + y_hi) * (hi - lo);
+  }
+  return integral / (b - a);
+}
+
 // The mocap pose as a smooth trajectory (see the header): nodes at the mocap samples with
 // locally fitted value and rate, cubic Hermite in between.
 class MocapTrajectory {
@@ -161,33 +178,28 @@ Eigen::MatrixXd equation_error_measured(const io::FlightLog& log, const std::vec
   const MocapTrajectory traj(log, o.mocap_half_width_s);
   const Eigen::Matrix3d R_SB = imu_rotation_SB(o);
   const double w = o.window_s;
-  // The mocap rate at each row, in IMU axes.
-  std::vector<Eigen::Vector3d> w_mocap_S(t.size());
+  // The IMU's sample times (a row holds the sample taken imu_row_age_s before it) and, at
+  // them, the gyro minus the mocap rate in IMU axes.
+  std::vector<double> t_imu(t.size());
+  std::array<std::vector<double>, 3> gyro_minus_mocap;
+  for (auto& v : gyro_minus_mocap) v.resize(t.size());
   for (std::size_t r = 0; r < t.size(); ++r) {
+    t_imu[r] = t[r] - o.imu_row_age_s;
     double p[3], v[3], q[4], w_B[3];
-    traj.at(t[r], p, v, q, w_B);
-    w_mocap_S[r] = R_SB * Eigen::Vector3d(w_B[0], w_B[1], w_B[2]);
+    traj.at(t_imu[r], p, v, q, w_B);
+    const Eigen::Vector3d w_S = R_SB * Eigen::Vector3d(w_B[0], w_B[1], w_B[2]);
+    for (int k = 0; k < 3; ++k) gyro_minus_mocap[k][r] = (*gyro[k])[r] - w_S[k];
   }
   Eigen::MatrixXd y = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(grid.size()), kChannels, kNaN);
-  std::size_t first = 0, cursor_a = 0, cursor_b = 0;
+  std::size_t cursor_a = 0, cursor_b = 0;
   for (std::size_t g = 0; g < grid.size(); ++g) {
     const double tc = grid[g];
-    if (!window_in_log(tc, w, t.front(), t.back())) continue;
-    const double a = tc - 0.5 * w, b = tc + 0.5 * w;
-    if (first >= t.size() || t[first] > a + kTimeTol) first = 0;
-    while (first < t.size() && t[first] < a - kTimeTol) ++first;
-    Eigen::Vector3d acc_sum = Eigen::Vector3d::Zero(), gyro_sum = Eigen::Vector3d::Zero();
-    int n = 0;
-    for (std::size_t r = first; r < t.size() && t[r] <= b + kTimeTol; ++r, ++n)
-      for (int k = 0; k < 3; ++k) {
-        acc_sum[k] += (*acc[k])[r];
-        gyro_sum[k] += (*gyro[k])[r] - w_mocap_S[r][k];
-      }
-    if (n == 0) continue;
+    if (!window_in_log(tc, w, t_imu.front(), t_imu.back())) continue;
+    const double a = std::max(tc - 0.5 * w, t_imu.front()), b = std::min(tc + 0.5 * w, t_imu.back());
     for (int k = 0; k < 3; ++k) {
-      y(g, k) = acc_sum[k] / n;
-      y(g, 3 + k) = (interp(t, *gyro[k], b, cursor_b) - interp(t, *gyro[k], a, cursor_a)) / w;
-      y(g, 6 + k) = gyro_sum[k] / n;
+      y(g, k) = interpolant_mean(t_imu, *acc[k], a, b);
+      y(g, 3 + k) = (interp(t_imu, *gyro[k], b, cursor_b) - interp(t_imu, *gyro[k], a, cursor_a)) / w;
+      y(g, 6 + k) = interpolant_mean(t_imu, gyro_minus_mocap[k], a, b);
     }
   }
   return y;

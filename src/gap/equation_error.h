@@ -59,6 +59,9 @@ struct EquationErrorOptions {
   double settle_s = 0.05;             // after the pre-roll: the step to the logged velocity
   double command_row_lag_s = 1e-3;    // the simulator logs after the step; the tick at a row's
                                       // time runs in the next step: a row holds the tick before
+  double imu_row_age_s = 1e-3;        // likewise the IMU sample a row holds is the 1 kHz tick
+                                      // before it; on both sides a misalignment reads as a
+                                      // command delay (0 for logs with the samples' own times)
   double mixer_rate_hz = 1000;
   double imu_quat_B[4] = {1, 0, 0, 0};  // IMU axes in body axes (w, x, y, z); Hong He: identity
 };
