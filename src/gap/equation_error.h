@@ -6,15 +6,16 @@
 // oscillate (esc_lag) still leaves a plain residual where it acts.
 //
 // Channels (residual = measured - model), each a window mean over [t - w/2, t + w/2]:
-//   eq_acc_*   specific force at the IMU, IMU axes (m/s^2). Measured: mean of the log's acc
-//              rows in the window. Model: mean of the model's accelerometer (noise-free) over
-//              every physics step in the window.
+//   eq_acc_*   specific force at the IMU, IMU axes (m/s^2). Measured: mean over the window of
+//              the log's acc linearly interpolated between its samples (at the rows' times minus
+//              imu_row_age_s). Model: mean of the model's accelerometer (noise-free) over every
+//              physics step in the window.
 //   eq_alpha_* body angular acceleration, IMU axes (rad/s^2). Measured: (gyro(t + w/2) -
 //              gyro(t - w/2)) / w, the gyro interpolated in the log. Model: mean of the free
 //              joint's qacc[3..5] (body axes in MuJoCo's free joint) over every step, i.e.
 //              the same difference of the rate the model's moments would have produced.
-//   eq_gyro_*  gyro minus the rate the mocap attitude implies, IMU axes (rad/s). Measured: mean
-//              over the window's rows. Model: the model's gyro (noise-free, plus
+//   eq_gyro_*  gyro minus the rate the mocap attitude implies, IMU axes (rad/s). Measured: the
+//              window mean as for eq_acc. Model: the model's gyro (noise-free, plus
 //              imu.gyro_bias_rad_s) minus the same mocap rate: the offset itself.
 // The model side is averaged over every physics step, not sampled at the log's rows: sampled,
 // it would carry the once-per-rev vibration aliased with the model's own rotor phase, which
