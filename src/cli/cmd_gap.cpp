@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <stdexcept>
 
 #include "cli/commands.h"
 #include "gap/gap_workflow.h"
@@ -7,10 +8,10 @@ namespace hongsim::cli {
 
 void add_gap_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "gap", "Find where the model and a measured flight disagree, name the missing effect from gap/library.yaml, fit it "
+      "gap", "Find where the model and a measured flight or stand log disagree, name the missing effect from gap/library.yaml, fit it "
              "(Ceres, simulator in the loop), write it as a model overlay and show the gap shrink on held-out data");
   struct Args {
-    std::string measured, scenario, holdout, out = "out/gap", library;
+    std::string measured, scenario, stand, holdout, out = "out/gap", library, compare = "both";
     std::vector<std::string> models, sets, entries;
     int threads = 2, bootstrap = 200, max_iterations = 8;
     double alpha = 1e-3, rate = 50;
@@ -18,14 +19,22 @@ void add_gap_command(CLI::App& app) {
     bool quiet = false, no_plots = false;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("--measured", a->measured, "measured flight log (CSV, DESIGN 7 columns; servo_pos optional)")
+  cmd->add_option("--measured", a->measured,
+                  "measured flight log (CSV, DESIGN 7 columns; servo_pos optional), or with --stand a stand log "
+                  "(t, C, A, phi, rotor_angle, rotor_speed, force_xyz, torque_xyz, battery_v, battery_a)")
       ->required()->check(CLI::ExistingFile);
-  cmd->add_option("--scenario", a->scenario, "the experiment the log comes from (scenario YAML)")->required()->check(CLI::ExistingFile);
+  auto* scenario = cmd->add_option("--scenario", a->scenario, "the flight the log comes from (scenario YAML)")->check(CLI::ExistingFile);
+  auto* stand = cmd->add_option("--stand", a->stand, "or: the stand protocol the stand log comes from (YAML)")->check(CLI::ExistingFile);
+  scenario->excludes(stand);
+  stand->excludes(scenario);
+  cmd->add_option("--compare", a->compare,
+                  "flights: output (re-flown closed loop), equation (model driven along the measured trajectory) or both")
+      ->capture_default_str()->check(CLI::IsMember({"output", "equation", "both"}));
   cmd->add_option("--model", a->models, "model overlay(s) over the scenario: the nominal model (repeatable)")->check(CLI::ExistingFile);
   cmd->add_option("--holdout", a->holdout, "a second measured log of the same experiment for the shrink (else: the last 30 %)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", a->out, "output directory")->capture_default_str();
-  cmd->add_option("--set", a->sets, "override a scenario key: KEY=VALUE (repeatable)");
+  cmd->add_option("--set", a->sets, "override a scenario or protocol key: KEY=VALUE (repeatable)");
   cmd->add_option("--library", a->library, "effect library (default: the bundled gap/library.yaml)")->check(CLI::ExistingFile);
   cmd->add_option("--entries", a->entries, "only these library entries");
   cmd->add_option("--threads", a->threads, "parallel replays")->capture_default_str()->check(CLI::Range(1, 64));
@@ -39,7 +48,10 @@ void add_gap_command(CLI::App& app) {
   cmd->callback([a] {
     gap::GapOptions o;
     o.measured = a->measured;
+    if (a->scenario.empty() && a->stand.empty()) throw std::runtime_error("gap: give the experiment with --scenario or --stand");
     o.scenario = a->scenario;
+    o.stand_protocol = a->stand;
+    o.compare = a->compare;
     o.holdout = a->holdout;
     o.out_dir = a->out;
     for (const auto& m : a->models) o.model_overlays.push_back(m);

@@ -1,16 +1,39 @@
 #include "gap/flight_experiment.h"
 
 #include <cmath>
+#include <stdexcept>
 
+#include "gap/equation_error.h"
 #include "gap/measured_log.h"
 #include "gap/replay.h"
 #include "sim/metrics.h"
 
 namespace hongsim::gap {
 
-FlightExperiment::FlightExperiment(Scenario scenario) : scenario_(std::move(scenario)) {}
+FlightComparison flight_comparison(const std::string& name) {
+  if (name == "output") return FlightComparison::output;
+  if (name == "equation") return FlightComparison::equation;
+  if (name == "both") return FlightComparison::both;
+  throw std::runtime_error("gap: --compare must be output, equation or both, not '" + name + "'");
+}
 
-const std::vector<ChannelInfo>& FlightExperiment::channels() const { return residual_channels(); }
+FlightExperiment::FlightExperiment(Scenario scenario, FlightComparison comparison)
+    : scenario_(std::move(scenario)), comparison_(comparison) {
+  if (output()) channels_ = residual_channels();
+  if (equation()) channels_.insert(channels_.end(), equation_error_channels().begin(), equation_error_channels().end());
+}
+
+const std::vector<ChannelInfo>& FlightExperiment::channels() const { return channels_; }
+
+namespace {
+Eigen::MatrixXd side_by_side(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  if (a.cols() == 0) return b;
+  if (b.cols() == 0) return a;
+  Eigen::MatrixXd m(a.rows(), a.cols() + b.cols());
+  m << a, b;
+  return m;
+}
+}  // namespace
 
 ModelPtr FlightExperiment::nominal_model() const {
   // As the flight rig builds it: MJCF, the scenario's overlay files, then its effects.
@@ -29,17 +52,21 @@ std::vector<double> FlightExperiment::grid(const io::FlightLog& record, double r
 }
 
 Eigen::MatrixXd FlightExperiment::data_channels(const io::FlightLog& record, const std::vector<double>& grid) const {
-  return channel_matrix(record, grid);
+  return side_by_side(output() ? channel_matrix(record, grid) : Eigen::MatrixXd(grid.size(), 0),
+                      equation() ? equation_error_measured(record, grid) : Eigen::MatrixXd(grid.size(), 0));
 }
 
 Experiment::ModelRun FlightExperiment::run_model(const EffectOverlay& extra, std::uint64_t seed,
                                                  const std::filesystem::path& work) const {
-  return {extra, seed, replay(scenario_, extra, seed, work)};
+  // Equation error alone needs no re-flight: the record is the trajectory.
+  return {extra, seed, output() ? replay(scenario_, extra, seed, work) : io::FlightLog{}};
 }
 
-Eigen::MatrixXd FlightExperiment::model_channels(const ModelRun& run, const io::FlightLog&,
+Eigen::MatrixXd FlightExperiment::model_channels(const ModelRun& run, const io::FlightLog& record,
                                                  const std::vector<double>& grid) const {
-  return channel_matrix(run.log, grid);
+  return side_by_side(output() ? channel_matrix(run.log, grid) : Eigen::MatrixXd(grid.size(), 0),
+                      equation() ? equation_error_model(scenario_, run.extra, record, grid, run.seed)
+                                 : Eigen::MatrixXd(grid.size(), 0));
 }
 
 io::FlightLog FlightExperiment::simulate(const EffectOverlay& extra, std::uint64_t seed,
@@ -54,6 +81,7 @@ std::vector<Regressor> FlightExperiment::regressors(const io::FlightLog& record,
 
 nlohmann::json FlightExperiment::metrics(const io::FlightLog& log) const {
   nlohmann::json j = nlohmann::json::object();
+  if (log.rows() == 0) return j;  // no re-flight (equation error alone)
   for (const auto& m : compute_metrics(log, scenario_.metrics))
     j[m.id] = std::isnan(m.value) ? nlohmann::json() : nlohmann::json(m.value);
   return j;

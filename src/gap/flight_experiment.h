@@ -1,17 +1,26 @@
 #pragma once
 // The flight as a gap experiment (gap/experiment.h): a measured-format flight log
-// (gap/measurement.h) against the scenario that flew it. Output error re-flies the scenario
-// closed loop with the model (gap/replay.h) and compares the logs channel by channel
-// (gap/channels.h).
+// (gap/measurement.h) against the scenario that flew it, compared two ways:
+//   output error   - the scenario re-flown closed loop with the model (gap/replay.h), the logs
+//                    compared channel by channel (gap/channels.h). Sees what the closed loop
+//                    makes of an effect, including what the controller hides.
+//   equation error - the model driven along the measured trajectory on the logged commands
+//                    (gap/equation_error.h): the accelerations and the gyro the model predicts
+//                    for what the aircraft did. Sees an effect where it acts, even where the
+//                    closed loop would hide or amplify it (a limit cycle cannot be re-flown).
+// "both" puts their channels side by side.
 #include "gap/experiment.h"
 #include "sim/scenario.h"
 
 namespace hongsim::gap {
 
+enum class FlightComparison { output, equation, both };
+FlightComparison flight_comparison(const std::string& name);  // output | equation | both; throws otherwise
+
 class FlightExperiment : public Experiment {
  public:
   // `scenario.effects` already carries the nominal model's overlays (--model).
-  explicit FlightExperiment(Scenario scenario);
+  explicit FlightExperiment(Scenario scenario, FlightComparison comparison = FlightComparison::both);
 
   std::string kind() const override { return "flight"; }
   const std::vector<ChannelInfo>& channels() const override;
@@ -29,7 +38,11 @@ class FlightExperiment : public Experiment {
   const Scenario& scenario() const { return scenario_; }
 
  private:
+  bool output() const { return comparison_ != FlightComparison::equation; }
+  bool equation() const { return comparison_ != FlightComparison::output; }
   Scenario scenario_;
+  FlightComparison comparison_;
+  std::vector<ChannelInfo> channels_;
 };
 
 }  // namespace hongsim::gap

@@ -41,14 +41,25 @@ struct Component {
   std::string label() const { return key + (index >= 0 ? "[" + std::to_string(index) + "]" : ""); }
 };
 
-std::vector<Component> components(const EffectLibrary& lib, const mjModel* m) {
+// An entry whose parameters the experiment's model does not have (the stand carries no elevons
+// and no airframe) cannot act on it: with `skip_missing` it is left out and listed, else it is an
+// error in the library.
+std::vector<Component> components(EffectLibrary& lib, const mjModel* m, bool skip_missing, std::vector<std::string>* skipped) {
+  std::vector<LibraryEntry> kept;
+  for (const auto& e : lib.entries) {
+    bool has_all = true;
+    for (const auto& p : e.parameters) has_all = has_all && has_param(m, p.key);
+    if (has_all || !skip_missing) kept.push_back(e);
+    else skipped->push_back(e.name);
+  }
+  lib.entries = kept;
   std::vector<Component> out;
   for (int e = 0; e < static_cast<int>(lib.entries.size()); ++e)
     for (const auto& p : lib.entries[e].parameters) {
-      if (!p.fit) continue;
       if (!has_param(m, p.key))
         throw std::runtime_error(lib.file.string() + ": entry '" + lib.entries[e].name + "': the model has no parameter '" +
                                  p.key + "'");
+      if (!p.fit) continue;
       const auto v = param_vector(m, p.key);
       for (int i = 0; i < p.size(); ++i)
         out.push_back({e, p.key, p.size() > 1 ? i : -1, p.lo, p.hi, v.at(i)});
@@ -131,9 +142,12 @@ Gap gap_of(const Eigen::MatrixXd& resid, const std::vector<ChannelStats>& st, co
 }
 
 std::unique_ptr<Experiment> make_experiment(const GapOptions& o, const EffectOverlay& model_overlay) {
+  if (o.scenario.empty() == o.stand_protocol.empty())
+    throw std::runtime_error("gap: give the experiment as either a scenario or a stand protocol");
+  if (!o.stand_protocol.empty()) throw std::runtime_error("gap: --stand is not available in this build yet");
   Scenario s = load_scenario(o.scenario, o.sets);
   s.effects = merge_overlays(s.effects, model_overlay);
-  return std::make_unique<FlightExperiment>(std::move(s));
+  return std::make_unique<FlightExperiment>(std::move(s), flight_comparison(o.compare));
 }
 
 }  // namespace
@@ -164,7 +178,9 @@ GapResult run_gap(const GapOptions& o) {
   // The nominal model (the experiment's model with the --model overlays): where the library's
   // baselines and the held parameters' values come from.
   ModelPtr nominal_model = ex.nominal_model();
-  const std::vector<Component> comps = components(lib, nominal_model.get());
+  std::vector<std::string> not_applicable;
+  const std::vector<Component> comps = components(lib, nominal_model.get(), ex.kind() == "stand", &not_applicable);
+  if (comps.empty()) throw std::runtime_error("gap: no library entry acts on this " + ex.kind() + " experiment");
   const int P = static_cast<int>(comps.size());
   // Probes of each component: a vector component (an offset, a wind, a bias) acts about
   // linearly and gets one secant point half-way to the far end of its range; a scalar entry can
@@ -457,6 +473,23 @@ GapResult run_gap(const GapOptions& o) {
   else
     result.verdict = (p_overall1 < alpha && excess1 > o.unexplained_fraction * excess0) ? "unexplained" : "named";
 
+  // Uncertainty. Ceres's covariance assumes the residual's correlation is what the weights say;
+  // the model's own noise realisation (one seed, like the measured flight's unknown one) acts
+  // through events (a lift-off a few ms earlier) that the weights do not see. So each floor record
+  // is fitted as if it were the measured flight (linearly, with the sensitivities): its
+  // estimate is pure noise, and the spread of those estimates is an empirical 1-sigma.
+  std::vector<double> sigma_records(use.size(), 0.0);
+  if (!use.empty()) {
+    Eigen::MatrixXd S_use(sp.S.rows(), use.size());
+    for (std::size_t j = 0; j < use.size(); ++j) S_use.col(j) = sp.S.col(use[j]);
+    const auto qr = S_use.colPivHouseholderQr();
+    for (const auto& d : null_diffs) {
+      const Eigen::VectorXd dtheta = qr.solve(stack(d, st));
+      for (std::size_t j = 0; j < use.size(); ++j) sigma_records[j] += dtheta[j] * dtheta[j] / null_diffs.size();
+    }
+    for (double& v : sigma_records) v = std::sqrt(v);
+  }
+
   // The named effects, their overlay (fitted components plus held parameters at the model's values).
   EffectOverlay fitted_overlay;
   nlohmann::json named = nlohmann::json::array();
@@ -468,20 +501,26 @@ GapResult run_gap(const GapOptions& o) {
       ne.name = e.name;
       ne.confidence = confidence[s.entry];
       nlohmann::json params = nlohmann::json::object(), unc = nlohmann::json::object();
+      nlohmann::json unc_cov = nlohmann::json::object(), unc_rec = nlohmann::json::object();
       for (std::size_t j = 0; j < use.size(); ++j) {
         if (comps[use[j]].entry != s.entry) continue;
         ne.keys.push_back(comps[use[j]].label());
         ne.values.push_back(theta_fit[j]);
-        ne.sigma.push_back(fit.sigma[j]);
+        // The larger of the two: neither alone is known to be complete.
+        const double sigma = std::max(fit.sigma[j], sigma_records[j]);
+        ne.sigma.push_back(sigma);
         params[comps[use[j]].label()] = theta_fit[j];
-        unc[comps[use[j]].label()] = fit.sigma[j];
+        unc[comps[use[j]].label()] = sigma;
+        unc_cov[comps[use[j]].label()] = fit.sigma[j];
+        unc_rec[comps[use[j]].label()] = sigma_records[j];
       }
       for (const auto& p : e.parameters)
         if (!p.fit) {
           const auto [effect, key] = split_param_name(p.key);
           fitted_overlay[effect][key] = param_vector(nominal_model.get(), p.key);
         }
-      named.push_back({{"name", e.name}, {"parameters", params}, {"uncertainty", unc}, {"confidence", ne.confidence},
+      named.push_back({{"name", e.name}, {"parameters", params}, {"uncertainty", unc},
+                       {"uncertainty_covariance", unc_cov}, {"uncertainty_floor_records", unc_rec}, {"confidence", ne.confidence},
                        {"partial_f", s.f}, {"p", s.p}, {"delta_bic", s.delta_bic}});
       result.named.push_back(ne);
     }
@@ -489,7 +528,8 @@ GapResult run_gap(const GapOptions& o) {
   const auto overlay_path = o.out_dir / "overlay.yaml";
   {
     std::ostringstream c;
-    c << "hongsim gap: verdict '" << result.verdict << "' for " << o.measured.string() << " on " << o.scenario.string();
+    c << "hongsim gap: verdict '" << result.verdict << "' for " << o.measured.string() << " on "
+      << (o.scenario.empty() ? o.stand_protocol : o.scenario).string();
     for (const auto& ne : result.named)
       for (std::size_t j = 0; j < ne.keys.size(); ++j)
         c << "\n" << ne.keys[j] << " = " << ne.values[j] << " +- " << ne.sigma[j] << " (1 sigma), confidence " << ne.confidence;
@@ -589,7 +629,9 @@ GapResult run_gap(const GapOptions& o) {
   j["failed_replays"] = failed_runs;
   j["scans"] = scans;
   j["rejected_by_fit"] = rejected;
+  j["not_applicable"] = not_applicable;  // entries whose parameters this experiment's model lacks
   j["inputs"] = {{"measured", o.measured.string()}, {"scenario", o.scenario.string()},
+                 {"stand_protocol", o.stand_protocol.string()}, {"compare", ex.kind() == "flight" ? o.compare : "stand replay"},
                  {"model_overlays", nlohmann::json::array()}, {"library", lib.file.string()}, {"model_seed", o.model_seed},
                  {"grid_rate_hz", o.grid_rate_hz}, {"threads", o.threads}};
   for (const auto& f : o.model_overlays) j["inputs"]["model_overlays"].push_back(f.string());

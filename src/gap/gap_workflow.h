@@ -25,10 +25,16 @@
 namespace hongsim::gap {
 
 struct GapOptions {
-  std::filesystem::path measured, scenario, out_dir;
+  std::filesystem::path measured, out_dir;
+  // The experiment the record comes from: a flight scenario, or a stand protocol
+  // (gap/stand_protocol.h), whose record is then a stand log (gap/stand_log.h). One of the two.
+  std::filesystem::path scenario, stand_protocol;
+  // Flights: "output" (re-flown closed loop), "equation" (the model driven along the measured
+  // trajectory, gap/equation_error.h) or "both" (their channels side by side).
+  std::string compare = "both";
   std::filesystem::path holdout;                     // empty: hold out the measured log's last part
   std::vector<std::filesystem::path> model_overlays; // the nominal model: scenario + these
-  std::vector<std::string> sets;                     // --set on the scenario
+  std::vector<std::string> sets;                     // --set on the scenario or protocol
   std::filesystem::path library;                     // empty: the bundled gap/library.yaml
   std::vector<std::string> entries;                  // restrict the library to these (empty: all)
   int threads = 2;

@@ -25,10 +25,10 @@ struct MeasurementNoise {
   double battery_v_sigma = 0.01;       // PX4 power module ADC, V
   double battery_a_sigma = 0.05;       // A
   // rate_*, acc_* from the IMU as the flight software read it (the simulator's imu_gyro_*,
-  // imu_acc_*: noise, turn-on residual, uncalibrated gyro offset) instead of MuJoCo's noise-free
-  // sensors. Off by default, so existing logs stay as they were; equation error needs it on
-  // (a gyro offset shows nowhere else). Without those columns in the truth it has no effect.
-  bool imu_readings = false;
+  // imu_acc_*: noise, turn-on residual, uncalibrated gyro offset), as PX4 logs its sensors,
+  // instead of MuJoCo's noise-free sensors (false). A gyro offset shows nowhere else. Without
+  // those columns in the truth it has no effect.
+  bool imu_readings = true;
 };
 
 // The columns of a measured flight log: DESIGN §7 minus servo_pos{1,2}.
