@@ -8,146 +8,10 @@
 #include <stdexcept>
 
 #include "sim/model.h"
+#include "sim/yaml_reader.h"
 
 namespace hongsim {
 namespace {
-
-// Reads one YAML mapping, remembering which keys were used so the rest can be rejected.
-class MapReader {
- public:
-  MapReader(const YAML::Node& node, std::string file, std::string where)
-      : node_(node), file_(std::move(file)), where_(std::move(where)) {
-    if (!node_.IsMap()) fail(node_, where_.empty() ? "expected a mapping" : "'" + where_ + "' must be a mapping");
-  }
-
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& msg) const {
-    std::ostringstream os;
-    os << file_;
-    if (at.Mark().line >= 0) os << ":" << at.Mark().line + 1;
-    os << ": " << msg;
-    throw std::runtime_error(os.str());
-  }
-
-  std::string key_path(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
-  bool has(const std::string& key) { known_.insert(key); return static_cast<bool>(node_[key]); }
-  YAML::Node get(const std::string& key) { known_.insert(key); return node_[key]; }
-
-  double number(const std::string& key, double fallback, double lo = -1e300, double hi = 1e300) {
-    if (!has(key)) return fallback;
-    const YAML::Node n = node_[key];
-    double v;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(n, "key '" + key_path(key) + "': expected a number, got '" + (n.IsScalar() ? n.Scalar() : "a collection") + "'");
-    }
-    if (!std::isfinite(v) || v < lo || v > hi) {
-      std::ostringstream os;
-      os << "key '" << key_path(key) << "' = " << v << " is out of range [" << lo << ", " << hi << "]";
-      fail(n, os.str());
-    }
-    return v;
-  }
-
-  std::string text(const std::string& key, const std::string& fallback, const std::set<std::string>& allowed = {}) {
-    if (!has(key)) return fallback;
-    const YAML::Node n = node_[key];
-    if (!n.IsScalar()) fail(n, "key '" + key_path(key) + "': expected a string");
-    const std::string v = n.Scalar();
-    if (!allowed.empty() && !allowed.count(v)) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      fail(n, "key '" + key_path(key) + "' = '" + v + "': expected one of " + list);
-    }
-    return v;
-  }
-
-  bool flag(const std::string& key, bool fallback) {
-    if (!has(key)) return fallback;
-    try {
-      return node_[key].as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(node_[key], "key '" + key_path(key) + "': expected true or false");
-    }
-  }
-
-  std::array<double, 3> vec3(const std::string& key, std::array<double, 3> fallback) {
-    if (!has(key)) return fallback;
-    const YAML::Node n = node_[key];
-    if (!n.IsSequence() || n.size() != 3) fail(n, "key '" + key_path(key) + "': expected [x, y, z]");
-    std::array<double, 3> v;
-    for (int i = 0; i < 3; ++i) {
-      try {
-        v[i] = n[i].as<double>();
-      } catch (const YAML::Exception&) {
-        fail(n[i], "key '" + key_path(key) + "': expected numbers");
-      }
-    }
-    return v;
-  }
-
-  // Rejects keys nobody asked for.
-  void finish() const {
-    for (const auto& kv : node_) {
-      const std::string k = kv.first.as<std::string>();
-      if (!known_.count(k)) {
-        std::string list;
-        for (const auto& a : known_) list += (list.empty() ? "" : ", ") + a;
-        fail(kv.first, "unknown key '" + key_path(k) + "' (known here: " + list + ")");
-      }
-    }
-  }
-
-  const std::string& file() const { return file_; }
-
- private:
-  YAML::Node node_;
-  std::string file_, where_;
-  std::set<std::string> known_;
-};
-
-std::map<std::string, double> number_map(MapReader& parent, const std::string& key) {
-  std::map<std::string, double> out;
-  if (!parent.has(key)) return out;
-  MapReader r(parent.get(key), parent.file(), parent.key_path(key));
-  for (const auto& kv : parent.get(key)) {
-    const std::string k = kv.first.as<std::string>();
-    out[k] = r.number(k, 0);
-  }
-  r.finish();
-  return out;
-}
-
-std::filesystem::path resolve(const std::filesystem::path& scenario_dir, const std::string& p) {
-  const std::filesystem::path candidate = scenario_dir / p;
-  if (std::filesystem::path(p).is_absolute() || std::filesystem::exists(candidate)) return candidate;
-  return bundled_model(p);
-}
-
-void apply_override(YAML::Node& root, const std::string& assignment, const std::string& file) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw std::runtime_error("--set '" + assignment + "': expected KEY=VALUE");
-  const std::string key = assignment.substr(0, eq);
-  YAML::Node value = YAML::Load(assignment.substr(eq + 1));
-  std::vector<std::string> parts;
-  std::stringstream ss(key);
-  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
-  // effects.<effect>.<parameter>: a parameter's own name may hold dots (wing_aero.wing.chord).
-  if (parts.size() > 3 && parts[0] == "effects") {
-    for (std::size_t i = 3; i < parts.size(); ++i) parts[2] += "." + parts[i];
-    parts.resize(3);
-  }
-  // Walk down with fresh handles: yaml-cpp node assignment would rebind, not replace.
-  std::vector<YAML::Node> chain{root};
-  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node next = chain.back()[parts[i]];
-    if (next && !next.IsMap())
-      throw std::runtime_error(file + ": --set " + key + ": '" + parts[i] + "' is not a mapping");
-    chain.push_back(next);
-  }
-  chain.back()[parts.back()] = value;
-}
 
 Waypoint read_waypoint(const YAML::Node& n, const std::string& file, const std::string& where) {
   MapReader r(n, file, where);
@@ -208,28 +72,12 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
   s.file = file;
   s.name = r.text("name", file.stem().string());
   s.experiment = r.text("experiment", s.name);
-  s.model = resolve(dir, r.text("model", "hong_he.xml"));
+  s.model = resolve_data_path(dir, r.text("model", "hong_he.xml"));
   if (!std::filesystem::exists(s.model)) r.fail(r.get("model"), "model file not found: " + s.model.string());
   if (r.has("overlays")) {
-    for (const auto& n : r.get("overlays")) s.overlays.push_back(resolve(dir, n.as<std::string>()));
+    for (const auto& n : r.get("overlays")) s.overlays.push_back(resolve_data_path(dir, n.as<std::string>()));
   }
-  if (r.has("effects")) {
-    MapReader effects(r.get("effects"), f, "effects");
-    for (const auto& kv : r.get("effects")) {
-      const std::string name = kv.first.as<std::string>();
-      MapReader params(effects.get(name), f, "effects." + name);
-      for (const auto& p : kv.second) {
-        const std::string key = p.first.as<std::string>();
-        try {
-          s.effects[name][key] = overlay_values(params.get(key), "effects." + name + "." + key);
-        } catch (const std::runtime_error& e) {
-          params.fail(p.second, e.what());
-        }
-      }
-      params.finish();
-    }
-    effects.finish();
-  }
+  s.effects = read_inline_effects(r, "effects");
   s.actuation = r.text("actuation", "sea");
   s.mixer = number_map(r, "mixer");
   if (r.has("mixer_from_stand")) {

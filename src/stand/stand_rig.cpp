@@ -49,6 +49,18 @@ void StandRig::step(const StandPoint& p) {
   sim_.step2();
 }
 
+void StandRig::set_inflow(double v_axial, double v_inplane) {
+  // The rotor frame does not turn with the spin (the mount is welded), so any state's frames
+  // give the same direction.
+  double R_WR[9], p_WR[3];
+  rotor_frame_W(sim_.data(), rotor_, R_WR, p_WR);
+  // Axial inflow comes from the thrust side: air moving along -n; in-plane along the hub's x.
+  wind_.set({-v_axial * R_WR[2] + v_inplane * R_WR[0], -v_axial * R_WR[5] + v_inplane * R_WR[3],
+             -v_axial * R_WR[8] + v_inplane * R_WR[6]});
+  inflow_axial_ = v_axial;
+  inflow_inplane_ = v_inplane;
+}
+
 void StandRig::warm_up(double throttle, double v_axial, double v_inplane) {
   const mjModel* m = sim_.model();
   sim_.reset();
@@ -56,11 +68,7 @@ void StandRig::warm_up(double throttle, double v_axial, double v_inplane) {
   estimator_.reset();
   mixer_timer_.reset();
   mj_kinematics(m, sim_.data());  // frames of the reset state
-  double R_WR[9], p_WR[3];
-  rotor_frame_W(sim_.data(), rotor_, R_WR, p_WR);
-  // Axial inflow comes from the thrust side: air moving along -n; in-plane along the hub's x.
-  wind_.set({-v_axial * R_WR[2] + v_inplane * R_WR[0], -v_axial * R_WR[5] + v_inplane * R_WR[3],
-             -v_axial * R_WR[8] + v_inplane * R_WR[6]});
+  set_inflow(v_axial, v_inplane);
   const StandPoint steady{throttle, 0, 0, 0, v_axial, v_inplane};
   const int steps = static_cast<int>(std::lround(options_.spin_up_s / m->opt.timestep));
   for (int k = 0; k < steps; ++k) step(steady);
@@ -69,12 +77,49 @@ void StandRig::warm_up(double throttle, double v_axial, double v_inplane) {
   warm_.emplace(WarmState{throttle, v_axial, v_inplane, std::move(snapshot), encoder_, estimator_, mixer_timer_});
 }
 
+void StandRig::begin(const StandPoint& p) {
+  const mjModel* m = sim_.model();
+  if (!warm_ || warm_->throttle != p.throttle || warm_->v_axial != p.v_axial_m_s ||
+      warm_->v_inplane != p.v_inplane_m_s)
+    warm_up(p.throttle, p.v_axial_m_s, p.v_inplane_m_s);
+  else
+    set_inflow(p.v_axial_m_s, p.v_inplane_m_s);  // an advance() since may have changed it
+  mj_copyData(sim_.data(), m, warm_->data.get());
+  encoder_ = warm_->encoder;
+  estimator_ = warm_->estimator;
+  mixer_timer_ = warm_->mixer_timer;
+}
+
+void StandRig::advance(const StandPoint& p) {
+  if (p.v_axial_m_s != inflow_axial_ || p.v_inplane_m_s != inflow_inplane_) set_inflow(p.v_axial_m_s, p.v_inplane_m_s);
+  step(p);
+}
+
+StandRig::LoadCellWrench StandRig::load_cell() const {
+  const mjData* d = sim_.data();
+  // As measure(): the sensor reads the stand's wrench on the rotor assembly, in the site frame.
+  double f_site[3], t_site[3];
+  for (int i = 0; i < 3; ++i) {
+    f_site[i] = -(d->sensordata[force_adr_ + i] - tare_force_[i]);
+    t_site[i] = -(d->sensordata[torque_adr_ + i] - tare_torque_[i]);
+  }
+  LoadCellWrench w;
+  const double* R_WS = d->site_xmat + 9 * site_;
+  mju_rotVecMat(w.force_W, f_site, R_WS);
+  mju_rotVecMat(w.torque_W, t_site, R_WS);
+  return w;
+}
+
+double StandRig::rotor_speed_rad_s() const { return rotor_.spin_sign * sim_.data()->qvel[rotor_.spin_dof]; }
+
 StandMeasurement StandRig::measure(const StandPoint& p) {
   const mjModel* m = sim_.model();
   mjData* d = sim_.data();
   if (!warm_ || warm_->throttle != p.throttle || warm_->v_axial != p.v_axial_m_s ||
       warm_->v_inplane != p.v_inplane_m_s)
     warm_up(p.throttle, p.v_axial_m_s, p.v_inplane_m_s);
+  else if (inflow_axial_ != p.v_axial_m_s || inflow_inplane_ != p.v_inplane_m_s)
+    set_inflow(p.v_axial_m_s, p.v_inplane_m_s);  // an advance() since changed it
   mj_copyData(d, m, warm_->data.get());
   encoder_ = warm_->encoder;
   estimator_ = warm_->estimator;

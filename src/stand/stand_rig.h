@@ -50,6 +50,20 @@ class StandRig {
   explicit StandRig(ModelPtr model, StandOptions options = {});
 
   StandMeasurement measure(const StandPoint& p);
+
+  // Time-resolved driving, for stand logs (gap/stand_log.h) where measure()'s revolution
+  // averages are not enough. begin() restores the warm state at p's throttle and inflow (the
+  // one measure() uses: spun up for options().spin_up_s from rest, cached alike); then each
+  // advance() is one physics step of the law at p, whose inflow is applied when it changes.
+  void begin(const StandPoint& p);
+  void advance(const StandPoint& p);
+  // The wrench the rotor assembly exerts on the stand at the last step, as the load cell
+  // reads it once tared at rest: world (= load-cell) axes, the moment about the load-cell site.
+  struct LoadCellWrench { double force_W[3], torque_W[3]; };
+  LoadCellWrench load_cell() const;
+  double rotor_angle_rad() const { return rotor_angle(); }  // true angle of blade 1, unwrapped
+  double rotor_speed_rad_s() const;                         // true, positive in the spin direction
+  double applied_throttle_command() const { return sim_.throttle(0); }  // what the law sent the ESC
   Simulation& simulation() { return sim_; }
   const StandOptions& options() const { return options_; }
   const RotorRef& rotor() const { return rotor_; }
@@ -63,6 +77,7 @@ class StandRig {
     RateTimer mixer_timer;
   };
   void warm_up(double throttle, double v_axial, double v_inplane);
+  void set_inflow(double v_axial, double v_inplane);  // the wind field of the inflow
   void step(const StandPoint& p);
   double rotor_angle() const;  // true angle of blade 1 about the thrust axis
 
@@ -74,6 +89,7 @@ class StandRig {
   RotorAngleEstimator estimator_;
   RateTimer mixer_timer_;
   std::optional<WarmState> warm_;
+  double inflow_axial_ = 0, inflow_inplane_ = 0;  // what the wind field holds
   int force_adr_, torque_adr_, site_;
   double tare_force_[3], tare_torque_[3];
 };
