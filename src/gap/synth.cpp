@@ -2,6 +2,8 @@
 
 #include "gap/measurement.h"
 #include "gap/replay.h"
+#include "gap/stand_log.h"
+#include "gap/stand_protocol.h"
 #include "io/json_file.h"
 #include "sim/runner.h"
 #include "sim/scenario.h"
@@ -45,6 +47,47 @@ std::filesystem::path synthesize(const SynthOptions& o) {
   nlohmann::json t;
   t["seed"] = o.seed;
   t["scenario"] = s.file.string();
+  t["sets"] = o.sets;
+  t["effects"] = nlohmann::json::object();
+  for (const auto& [effect, params] : truth)
+    for (const auto& [key, values] : params) t["effects"][effect + "." + key] = values;
+  io::write_json(o.out_dir / "truth" / "truth.json", t);
+  return log_csv;
+}
+
+std::filesystem::path synthesize_stand(const StandSynthOptions& o) {
+  const StandProtocol p = load_stand_protocol(o.protocol, o.sets);
+  EffectOverlay truth;
+  for (const auto& f : o.truth) truth = merge_overlays(truth, read_overlay_file(f));
+  truth = merge_overlays(truth, o.truth_inline);
+  std::filesystem::create_directories(o.out_dir / "truth");
+  write_overlay_file(o.out_dir / "truth" / "overlay.yaml", truth,
+                     "hidden truth of a hongsim synth --stand run: the gap workflow never reads this folder");
+
+  const StandNoise nz;
+  const io::FlightLog measured = run_stand_protocol(p, truth, o.seed, &nz);
+  const auto log_csv = o.out_dir / "log.csv";
+  write_stand_log(log_csv, measured);
+
+  // What the stand's operator knows: the protocol and the instruments, not the truth.
+  nlohmann::json side;
+  side["source"] = "hongsim synth --stand";
+  side["protocol"] = p.file.string();
+  side["name"] = p.name;
+  side["model"] = p.model.string();
+  side["columns"] = measured.columns;
+  side["rates"] = {{"load_cell_hz", p.load_cell_rate_hz}};
+  side["duration_s"] = p.duration_s();
+  side["gamma0_deg"] = p.gamma0_deg;
+  side["measurement"] = {{"force_sigma_n", nz.force_sigma_n}, {"torque_sigma_n_m", nz.torque_sigma_n_m},
+                         {"encoder_bits", nz.encoder_bits}, {"battery_v_sigma", nz.battery_v_sigma},
+                         {"battery_a_sigma", nz.battery_a_sigma}};
+  side["rows"] = measured.rows();
+  io::write_json(o.out_dir / "log.json", side);
+
+  nlohmann::json t;
+  t["seed"] = o.seed;
+  t["protocol"] = p.file.string();
   t["sets"] = o.sets;
   t["effects"] = nlohmann::json::object();
   for (const auto& [effect, params] : truth)

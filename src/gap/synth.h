@@ -24,4 +24,17 @@ struct SynthOptions {
 // Writes DIR/log.csv, DIR/log.json and DIR/truth/{overlay.yaml,truth.json}; returns the log path.
 std::filesystem::path synthesize(const SynthOptions& options);
 
+// `hongsim synth --stand`: the same for a test-stand protocol (gap/stand_protocol.h). The
+// protocol flies on the stand with the truth merged over its effects and DIR/log.csv is the
+// stand's record (gap/stand_log.h, measured with StandNoise{} drawn from the seed).
+struct StandSynthOptions {
+  std::filesystem::path protocol;
+  std::vector<std::string> sets;             // --set KEY=VALUE on the protocol
+  std::vector<std::filesystem::path> truth;  // overlays with the hidden effects (may be empty)
+  EffectOverlay truth_inline;
+  std::uint64_t seed = 1;
+  std::filesystem::path out_dir;
+};
+std::filesystem::path synthesize_stand(const StandSynthOptions& options);
+
 }  // namespace hongsim::gap

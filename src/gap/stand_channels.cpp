@@ -1,0 +1,150 @@
+#include "gap/stand_channels.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hongsim::gap {
+namespace {
+
+constexpr double kWindowRevolutions = 2;
+constexpr double kMinSpeed_rad_s = 50;    // below it (a stopped rotor) the window is held at 0.25 s
+constexpr double kEdgeWindow_s = 0.03;    // grid margin: two revolutions down to ~420 rad/s
+
+// Cumulative trapezoid integral of y over t, for window means in O(1).
+struct Integral {
+  const std::vector<double>& t;
+  std::vector<double> F;
+  Integral(const std::vector<double>& t_, const std::vector<double>& y) : t(t_), F(t_.size(), 0.0) {
+    for (std::size_t i = 1; i < t.size(); ++i) F[i] = F[i - 1] + 0.5 * (y[i] + y[i - 1]) * (t[i] - t[i - 1]);
+  }
+  double at(double x) const {
+    if (x <= t.front()) return F.front();
+    if (x >= t.back()) return F.back();
+    const std::size_t j = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), x) - t.begin());
+    const double w = (x - t[j - 1]) / (t[j] - t[j - 1]);
+    return F[j - 1] + w * (F[j] - F[j - 1]);
+  }
+  double mean(double a, double b) const {
+    a = std::max(a, t.front());
+    b = std::min(b, t.back());
+    return b > a ? (at(b) - at(a)) / (b - a) : 0.0;
+  }
+};
+
+// The row at or before x (inputs are steps: held, not interpolated).
+std::size_t row_at(const std::vector<double>& t, double x) {
+  const auto it = std::upper_bound(t.begin(), t.end(), x + 1e-9);
+  return it == t.begin() ? 0 : static_cast<std::size_t>(it - t.begin()) - 1;
+}
+
+// Half-widths of the two-revolution windows at the grid times.
+std::vector<double> half_windows(const io::FlightLog& log, const std::vector<double>& grid) {
+  const auto& t = log.column("t");
+  const auto& w = log.column("rotor_speed");
+  std::vector<double> h(grid.size());
+  for (std::size_t r = 0; r < grid.size(); ++r) {
+    const double speed = std::max(std::fabs(w[row_at(t, grid[r])]), kMinSpeed_rad_s);
+    h[r] = 0.5 * kWindowRevolutions * 2 * M_PI / speed;
+  }
+  return h;
+}
+
+}  // namespace
+
+const std::vector<ChannelInfo>& stand_channels() {
+  static const std::vector<ChannelInfo> channels = {
+      {"force_x", "N"},          {"force_y", "N"},          {"force_z", "N"},
+      {"torque_x", "N m"},       {"torque_y", "N m"},       {"torque_z", "N m"},
+      {"moment_along_command", "N m"}, {"moment_across_command", "N m"},
+      {"vib_force_inplane", "N"},
+      {"rotor_speed", "rad/s"},  {"battery_v", "V"},        {"battery_a", "A"},
+  };
+  return channels;
+}
+
+int stand_channel_index(const std::string& name) {
+  const auto& ch = stand_channels();
+  for (std::size_t i = 0; i < ch.size(); ++i)
+    if (ch[i].name == name) return static_cast<int>(i);
+  throw std::runtime_error("no stand channel '" + name + "'");
+}
+
+std::vector<double> stand_grid(const io::FlightLog& log, double rate_hz) {
+  const auto& t = log.column("t");
+  std::vector<double> grid;
+  if (t.empty()) return grid;
+  for (double g = t.front() + kEdgeWindow_s; g <= t.back() - kEdgeWindow_s + 1e-9; g += 1.0 / rate_hz) grid.push_back(g);
+  return grid;
+}
+
+Eigen::MatrixXd stand_channel_matrix(const io::FlightLog& log, const std::vector<double>& grid) {
+  const auto& t = log.column("t");
+  const auto h = half_windows(log, grid);
+  const auto& ch = stand_channels();
+  Eigen::MatrixXd y(grid.size(), ch.size());
+  auto fill_mean = [&](const std::string& name, const Integral& I) {
+    const int c = stand_channel_index(name);
+    for (std::size_t r = 0; r < grid.size(); ++r) y(r, c) = I.mean(grid[r] - h[r], grid[r] + h[r]);
+  };
+  for (const char* name : {"force_z", "torque_x", "torque_y", "torque_z", "rotor_speed", "battery_v", "battery_a"})
+    fill_mean(name, Integral(t, log.column(name)));
+  const Integral fx(t, log.column("force_x")), fy(t, log.column("force_y"));
+  fill_mean("force_x", fx);
+  fill_mean("force_y", fy);
+
+  // The moment resolved against the commanded direction phi - 90 deg at the grid time.
+  const auto& phi = log.column("phi");
+  const int tx = stand_channel_index("torque_x"), ty = stand_channel_index("torque_y");
+  const int along = stand_channel_index("moment_along_command"), across = stand_channel_index("moment_across_command");
+  for (std::size_t r = 0; r < grid.size(); ++r) {
+    const double p = phi[row_at(t, grid[r])];
+    y(r, along) = y(r, tx) * std::sin(p) - y(r, ty) * std::cos(p);
+    y(r, across) = y(r, tx) * std::cos(p) + y(r, ty) * std::sin(p);
+  }
+
+  // Imbalance level: mean square of the in-plane force minus the square of its mean.
+  const auto &fxs = log.column("force_x"), &fys = log.column("force_y");
+  std::vector<double> sq(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) sq[i] = fxs[i] * fxs[i] + fys[i] * fys[i];
+  const Integral isq(t, sq);
+  const int vib = stand_channel_index("vib_force_inplane");
+  for (std::size_t r = 0; r < grid.size(); ++r) {
+    const double a = grid[r] - h[r], b = grid[r] + h[r];
+    const double mx = fx.mean(a, b), my = fy.mean(a, b);
+    y(r, vib) = std::sqrt(std::max(0.0, isq.mean(a, b) - mx * mx - my * my));
+  }
+  return y;
+}
+
+std::vector<Regressor> stand_regressors(const io::FlightLog& log, const std::vector<double>& grid) {
+  const auto& t = log.column("t");
+  const auto h = half_windows(log, grid);
+  const Integral speed(t, log.column("rotor_speed"));
+  std::vector<double> C(grid.size()), A(grid.size()), phi(grid.size()), w(grid.size());
+  std::vector<double> c_rate(grid.size()), a_rate(grid.size());
+  const auto &cs = log.column("C"), &as = log.column("A"), &ps = log.column("phi");
+  for (std::size_t r = 0; r < grid.size(); ++r) {
+    const std::size_t i = row_at(t, grid[r]);
+    C[r] = cs[i];
+    A[r] = as[i];
+    phi[r] = ps[i];
+    w[r] = speed.mean(grid[r] - h[r], grid[r] + h[r]);
+    // Rates of change over the last 0.1 s: a step's transient stays visible for that long.
+    const std::size_t j = row_at(t, grid[r] - 0.1);
+    const double span = std::max(t[i] - t[j], 1e-9);
+    c_rate[r] = std::fabs(cs[i] - cs[j]) / span;
+    a_rate[r] = std::fabs(as[i] - as[j]) / span;
+  }
+  return {
+      {"throttle C", "1", C},
+      {"cyclic amplitude A", "1", A},
+      {"cyclic phase phi", "rad", phi},
+      {"rotor speed", "rad/s", w},
+      {"throttle rate |dC/dt| over 0.1 s", "1/s", c_rate},
+      {"amplitude rate |dA/dt| over 0.1 s", "1/s", a_rate},
+      {"time", "s", grid},
+  };
+}
+
+}  // namespace hongsim::gap

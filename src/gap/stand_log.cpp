@@ -1,0 +1,158 @@
+#include "gap/stand_log.h"
+
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "gap/replay.h"
+#include "io/atomic_file.h"
+#include "physics/powertrain.h"
+#include "sim/model.h"
+#include "stand/stand_rig.h"
+
+namespace hongsim::gap {
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+
+[[noreturn]] void fail(const std::filesystem::path& p, const std::string& col, std::size_t row, const std::string& msg) {
+  std::ostringstream os;
+  os << p.string() << ": column '" << col << "', row " << row + 1 << ": " << msg;
+  throw std::runtime_error(os.str());
+}
+
+StandPoint point_of(const StandSegment& s, double gamma0_deg) {
+  return {s.throttle, s.amplitude, s.phase_deg, gamma0_deg, s.v_axial_m_s, 0.0};
+}
+
+}  // namespace
+
+const std::vector<std::string>& stand_log_columns() {
+  static const std::vector<std::string> cols = {
+      "t", "C", "A", "phi", "rotor_angle", "rotor_speed", "force_x", "force_y", "force_z",
+      "torque_x", "torque_y", "torque_z", "battery_v", "battery_a"};
+  return cols;
+}
+
+io::FlightLog run_stand_protocol(const StandProtocol& p, const EffectOverlay& extra, std::uint64_t seed,
+                                 const StandNoise* noise) {
+  if (p.segments.empty()) throw std::runtime_error(p.file.string() + ": the protocol has no segments");
+  ModelPtr model = load_model(p.model);
+  for (const auto& ov : p.overlays) apply_overlay_file(model.get(), ov);
+  apply_overlay(model.get(), merge_overlays(p.effects, extra), p.file.string() + ": effects");
+  const double dt = model->opt.timestep;
+  const long steps_per_sample = std::lround(1.0 / (p.load_cell_rate_hz * dt));
+  if (steps_per_sample < 1 || std::fabs(steps_per_sample * dt * p.load_cell_rate_hz - 1) > 1e-6) {
+    std::ostringstream os;
+    os << p.file.string() << ": load_cell_rate_hz = " << p.load_cell_rate_hz
+       << " does not divide the physics rate " << 1 / dt << " Hz";
+    throw std::runtime_error(os.str());
+  }
+  StandOptions options;
+  options.spin_up_s = p.spin_up_s;
+  options.use_encoder = p.use_encoder;
+  StandRig rig(std::move(model), options);
+  const Powertrain& power = rig.simulation().powertrain();
+  const mjData* d = rig.simulation().data();
+
+  const long samples = std::lround(p.duration_s() * p.load_cell_rate_hz);
+  io::FlightLog log;
+  log.columns = stand_log_columns();
+  log.data.assign(log.columns.size(), std::vector<double>(samples));
+  auto& col = log.data;
+
+  rig.begin(point_of(p.segments.front(), p.gamma0_deg));
+  long step = 0;
+  for (long k = 0; k < samples; ++k) {
+    double force[3] = {0, 0, 0}, torque[3] = {0, 0, 0};
+    const StandSegment* seg = nullptr;
+    for (long j = 0; j < steps_per_sample; ++j, ++step) {
+      // The command for a step is the segment at the step's start.
+      seg = &p.segment_at((static_cast<double>(step) + 1e-6) * dt);
+      rig.advance(point_of(*seg, p.gamma0_deg));
+      const StandRig::LoadCellWrench w = rig.load_cell();
+      for (int i = 0; i < 3; ++i) { force[i] += w.force_W[i]; torque[i] += w.torque_W[i]; }
+    }
+    int c = 0;
+    col[c++][k] = static_cast<double>(k + 1) / p.load_cell_rate_hz;
+    col[c++][k] = seg->throttle;
+    col[c++][k] = seg->amplitude;
+    col[c++][k] = seg->phase_deg * kDeg;
+    const double angle = std::fmod(rig.rotor_angle_rad(), 2 * M_PI);
+    col[c++][k] = angle < 0 ? angle + 2 * M_PI : angle;
+    col[c++][k] = rig.rotor_speed_rad_s();
+    for (int i = 0; i < 3; ++i) col[c++][k] = force[i] / steps_per_sample;
+    for (int i = 0; i < 3; ++i) col[c++][k] = torque[i] / steps_per_sample;
+    col[c++][k] = power.battery_voltage(d);
+    col[c++][k] = power.battery_current(d);
+  }
+  if (!noise) return log;
+
+  std::mt19937_64 rng(seed ^ 0x7374616e64ULL);  // "stand": independent of other noise streams
+  std::normal_distribution<double> normal(0.0, 1.0);
+  auto add = [&](const char* name, double sigma) {
+    for (std::size_t c = 0; c < log.columns.size(); ++c)
+      if (log.columns[c] == name)
+        for (double& x : col[c]) x += sigma * normal(rng);
+  };
+  for (const char* f : {"force_x", "force_y", "force_z"}) add(f, noise->force_sigma_n);
+  for (const char* t : {"torque_x", "torque_y", "torque_z"}) add(t, noise->torque_sigma_n_m);
+  add("battery_v", noise->battery_v_sigma);
+  add("battery_a", noise->battery_a_sigma);
+  const double lsb = 2 * M_PI / std::ldexp(1.0, noise->encoder_bits);
+  for (double& x : col[4]) x = std::floor(x / lsb) * lsb;
+  return log;
+}
+
+void write_stand_log(const std::filesystem::path& path, const io::FlightLog& log) {
+  io::require_columns(log, stand_log_columns(), path);
+  std::ostringstream os;
+  os.precision(17);
+  const auto& cols = stand_log_columns();
+  for (std::size_t c = 0; c < cols.size(); ++c) os << (c ? "," : "") << cols[c];
+  os << "\n";
+  std::vector<const std::vector<double>*> data;
+  for (const auto& c : cols) data.push_back(&log.column(c));
+  for (std::size_t r = 0; r < log.rows(); ++r) {
+    for (std::size_t c = 0; c < data.size(); ++c) os << (c ? "," : "") << (*data[c])[r];
+    os << "\n";
+  }
+  io::write_file_atomically(path, os.str());
+}
+
+io::FlightLog read_stand_log(const std::filesystem::path& path, double protocol_duration_s) {
+  io::FlightLog log = io::read_flight_log(path, stand_log_columns());
+  if (log.rows() < 10) throw std::runtime_error(path.string() + ": " + std::to_string(log.rows()) + " rows: too short to compare");
+  for (const auto& name : stand_log_columns()) {
+    const auto& v = log.column(name);
+    for (std::size_t r = 0; r < v.size(); ++r)
+      if (!std::isfinite(v[r])) fail(path, name, r, "not a finite number");
+  }
+  const auto& t = log.column("t");
+  for (std::size_t r = 1; r < t.size(); ++r)
+    if (!(t[r] > t[r - 1]))
+      fail(path, "t", r, "time does not increase (" + std::to_string(t[r - 1]) + " then " + std::to_string(t[r]) + ")");
+  // Radians: the encoder angle within [0, 2 pi) (a few LSB of slack), phi within the protocol's
+  // +-360 deg; a value beyond is a column logged in degrees.
+  struct Bound { const char* col; double lo, hi; };
+  for (const Bound& b : {Bound{"rotor_angle", -0.01, 6.3}, Bound{"phi", -6.3, 6.3}}) {
+    const auto& v = log.column(b.col);
+    for (std::size_t r = 0; r < v.size(); ++r)
+      if (v[r] < b.lo || v[r] > b.hi) {
+        std::ostringstream os;
+        os << "value " << v[r] << " is outside [" << b.lo << ", " << b.hi << "]: expected radians (degrees logged?)";
+        fail(path, b.col, r, os.str());
+      }
+  }
+  const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+  if (t.back() + 2 * dt < protocol_duration_s) {
+    std::ostringstream os;
+    os << path.string() << ": column 't', row " << t.size() << ": the log ends at t = " << t.back()
+       << " s, before the protocol's " << protocol_duration_s << " s";
+    throw std::runtime_error(os.str());
+  }
+  return log;
+}
+
+}  // namespace hongsim::gap
