@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <numeric>
 
@@ -335,6 +337,68 @@ TEST(GapStandLog, EscLagDelaysTheSpeedResponseToAThrottleStep) {
               d1 * 1e3, (d1 - d0) * 1e3, tau * 1e3, i0 * 1e3, i1 * 1e3);
   // Measured: 499.7 -> 586.2 rad/s, mean delay 83.12 -> 102.76 ms: +19.64 ms for a 20 ms lag.
   EXPECT_NEAR(d1 - d0, tau, 0.1 * tau);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The shipped protocol: every stand-side library entry moves the stand channels beyond the
+// load-cell noise, and no two move them alike.
+
+TEST(GapStandIdentProtocol, EachLibraryEntryLeavesItsOwnSignature) {
+  const StandProtocol p = load_stand_protocol(std::filesystem::path(HONGSIM_SOURCE_DIR) / "gap" / "stand" / "ident_stand.yaml");
+  EXPECT_NEAR(p.duration_s(), 10.0, 1e-9);
+  const StandNoise nz;
+  const auto started = std::chrono::steady_clock::now();
+  const io::FlightLog ideal = run_stand_protocol(p, {}, 1, nullptr);
+  std::printf("[ident_stand] run_stand_protocol: %.0f ms for %.1f s (+%.1f s spin-up)\n",
+              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count(),
+              p.duration_s(), p.spin_up_s);
+  const std::vector<double> grid = stand_grid(ideal, 50);
+  const Eigen::MatrixXd y0 = stand_channel_matrix(ideal, grid);
+  ASSERT_EQ(y0.cols(), static_cast<Eigen::Index>(stand_channels().size()));
+  EXPECT_EQ(stand_regressors(ideal, grid).front().values.size(), grid.size());
+  // The floor: two measured records that differ only in the noise's seed, per channel. The rotor
+  // speed's measurement error (the encoder's quantisation through the firmware's estimate) is the
+  // same for every seed; it gets the RMS of measured - ideal instead.
+  const Eigen::MatrixXd m1 = stand_channel_matrix(run_stand_protocol(p, {}, 1, &nz), grid);
+  const Eigen::MatrixXd m2 = stand_channel_matrix(run_stand_protocol(p, {}, 2, &nz), grid);
+  Eigen::VectorXd floor = ((m1 - m2).array().square().colwise().mean() / 2).sqrt();
+  const int speed = stand_channel_index("rotor_speed");
+  floor[speed] = std::sqrt((m1.col(speed) - y0.col(speed)).array().square().mean());
+  struct Entry { const char* name; EffectOverlay overlay; };
+  const std::vector<Entry> entries = {
+      {"esc_lag 10 ms", {{"esc_lag", {{"tau_s", {0.01}}}}}},
+      {"encoder_delay 1 ms", {{"encoder", {{"filter_delay_s", {0.001}}}}}},
+      {"encoder_offset 3 deg", {{"encoder", {{"offset_residual_deg", {3.0}}}}}},
+      {"hinge_friction 8e-3 N m", {{"blade_hinge", {{"frictionloss_nm", {0.008}}}}}},
+      {"blade_imbalance 2 g", {{"blade_mass_imbalance", {{"delta_kg", {0.002}}}}}},
+      {"thrust_loss 0.1", {{"rotor_thrust_loss", {{"fraction", {0.1, 0.0}}}}}},
+      {"battery 0.1 ohm", {{"battery", {{"internal_resistance_ohm", {0.1}}}}}},
+  };
+  std::vector<Eigen::VectorXd> signature;
+  for (const auto& e : entries) {
+    const Eigen::MatrixXd s = (stand_channel_matrix(run_stand_protocol(p, e.overlay, 1, nullptr), grid) - y0).array().rowwise() /
+                              floor.transpose().array();
+    Eigen::VectorXd per_channel = s.array().square().colwise().mean();
+    std::vector<int> order(per_channel.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return per_channel[a] > per_channel[b]; });
+    std::printf("[ident_stand] %-24s mean square over the floor %10.1f; mostly", e.name, per_channel.mean());
+    for (int k = 0; k < 3; ++k) std::printf(" %s %.0f%%", stand_channels()[order[k]].name.c_str(), 100 * per_channel[order[k]] / per_channel.sum());
+    std::printf("\n");
+    EXPECT_GT(per_channel.mean(), 4.0) << e.name;
+    signature.push_back(Eigen::Map<const Eigen::VectorXd>(s.data(), s.size()));
+  }
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    for (std::size_t j = i + 1; j < entries.size(); ++j) {
+      const double cosine = signature[i].dot(signature[j]) / (signature[i].norm() * signature[j].norm());
+      if (std::fabs(cosine) > 0.5) std::printf("[ident_stand] |cos| %.2f: %s / %s\n", std::fabs(cosine), entries[i].name, entries[j].name);
+      EXPECT_LT(std::fabs(cosine), 0.95) << entries[i].name << " / " << entries[j].name;
+    }
+  // The stand carries rotor 1 only: rotor_thrust_loss's second value changes nothing.
+  EXPECT_EQ(run_stand_protocol(p, {{"rotor_thrust_loss", {{"fraction", {0.0, 0.3}}}}}, 1, nullptr).data, ideal.data);
+  std::printf("[ident_stand] floor:");
+  for (std::size_t c = 0; c < stand_channels().size(); ++c) std::printf(" %s %.3g", stand_channels()[c].name.c_str(), floor[c]);
+  std::printf("\n");
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -7,9 +7,8 @@
 namespace hongsim::gap {
 namespace {
 
-constexpr double kWindowRevolutions = 2;
-constexpr double kMinSpeed_rad_s = 50;    // below it (a stopped rotor) the window is held at 0.25 s
-constexpr double kEdgeWindow_s = 0.03;    // grid margin: two revolutions down to ~420 rad/s
+constexpr double kFallbackHalfWindow_s = 0.125;  // a rotor too slow for two revolutions in the log
+constexpr double kEdgeWindow_s = 0.03;           // grid margin: two revolutions down to ~420 rad/s
 
 // Cumulative trapezoid integral of y over t, for window means in O(1).
 struct Integral {
@@ -38,16 +37,41 @@ std::size_t row_at(const std::vector<double>& t, double x) {
   return it == t.begin() ? 0 : static_cast<std::size_t>(it - t.begin()) - 1;
 }
 
-// Half-widths of the two-revolution windows at the grid times.
-std::vector<double> half_windows(const io::FlightLog& log, const std::vector<double>& grid) {
+// The times blade 1 passes angle 0, from the logged (encoder) angle's wraps, interpolated
+// within the sample. Windows between them span whole revolutions of the rotor itself, so the
+// 1/rev content (a few tenths of a newton of rotating in-plane force from the lead-lag motion
+// alone) cancels in the means, and a model and a measured record cut the same revolutions even
+// where their speeds differ.
+std::vector<double> revolution_starts(const io::FlightLog& log) {
   const auto& t = log.column("t");
-  const auto& w = log.column("rotor_speed");
-  std::vector<double> h(grid.size());
+  const auto& a = log.column("rotor_angle");
+  std::vector<double> starts;
+  for (std::size_t r = 1; r < t.size(); ++r)
+    if (a[r] < a[r - 1] - M_PI) {
+      const double frac = (2 * M_PI - a[r - 1]) / (a[r] + 2 * M_PI - a[r - 1]);
+      starts.push_back(t[r - 1] + frac * (t[r] - t[r - 1]));
+    }
+  return starts;
+}
+
+struct Window { double from, to; };
+
+// Two whole revolutions centred on each grid time: from the revolution start before the nearest
+// one to the one after it.
+std::vector<Window> windows(const io::FlightLog& log, const std::vector<double>& grid) {
+  const std::vector<double> starts = revolution_starts(log);
+  std::vector<Window> w(grid.size());
   for (std::size_t r = 0; r < grid.size(); ++r) {
-    const double speed = std::max(std::fabs(w[row_at(t, grid[r])]), kMinSpeed_rad_s);
-    h[r] = 0.5 * kWindowRevolutions * 2 * M_PI / speed;
+    const double g = grid[r];
+    const auto it = std::lower_bound(starts.begin(), starts.end(), g);
+    std::size_t i = static_cast<std::size_t>(it - starts.begin());
+    if (i > 0 && (i == starts.size() || g - starts[i - 1] < starts[i] - g)) --i;  // the nearest start
+    if (starts.size() >= 3 && i >= 1 && i + 1 < starts.size() && starts[i + 1] - starts[i - 1] < 2 * kFallbackHalfWindow_s)
+      w[r] = {starts[i - 1], starts[i + 1]};
+    else
+      w[r] = {g - kFallbackHalfWindow_s, g + kFallbackHalfWindow_s};
   }
-  return h;
+  return w;
 }
 
 }  // namespace
@@ -80,12 +104,12 @@ std::vector<double> stand_grid(const io::FlightLog& log, double rate_hz) {
 
 Eigen::MatrixXd stand_channel_matrix(const io::FlightLog& log, const std::vector<double>& grid) {
   const auto& t = log.column("t");
-  const auto h = half_windows(log, grid);
+  const auto win = windows(log, grid);
   const auto& ch = stand_channels();
   Eigen::MatrixXd y(grid.size(), ch.size());
   auto fill_mean = [&](const std::string& name, const Integral& I) {
     const int c = stand_channel_index(name);
-    for (std::size_t r = 0; r < grid.size(); ++r) y(r, c) = I.mean(grid[r] - h[r], grid[r] + h[r]);
+    for (std::size_t r = 0; r < grid.size(); ++r) y(r, c) = I.mean(win[r].from, win[r].to);
   };
   for (const char* name : {"force_z", "torque_x", "torque_y", "torque_z", "rotor_speed", "battery_v", "battery_a"})
     fill_mean(name, Integral(t, log.column(name)));
@@ -110,7 +134,7 @@ Eigen::MatrixXd stand_channel_matrix(const io::FlightLog& log, const std::vector
   const Integral isq(t, sq);
   const int vib = stand_channel_index("vib_force_inplane");
   for (std::size_t r = 0; r < grid.size(); ++r) {
-    const double a = grid[r] - h[r], b = grid[r] + h[r];
+    const double a = win[r].from, b = win[r].to;
     const double mx = fx.mean(a, b), my = fy.mean(a, b);
     y(r, vib) = std::sqrt(std::max(0.0, isq.mean(a, b) - mx * mx - my * my));
   }
@@ -119,7 +143,7 @@ Eigen::MatrixXd stand_channel_matrix(const io::FlightLog& log, const std::vector
 
 std::vector<Regressor> stand_regressors(const io::FlightLog& log, const std::vector<double>& grid) {
   const auto& t = log.column("t");
-  const auto h = half_windows(log, grid);
+  const auto win = windows(log, grid);
   const Integral speed(t, log.column("rotor_speed"));
   std::vector<double> C(grid.size()), A(grid.size()), phi(grid.size()), w(grid.size());
   std::vector<double> c_rate(grid.size()), a_rate(grid.size());
@@ -129,7 +153,7 @@ std::vector<Regressor> stand_regressors(const io::FlightLog& log, const std::vec
     C[r] = cs[i];
     A[r] = as[i];
     phi[r] = ps[i];
-    w[r] = speed.mean(grid[r] - h[r], grid[r] + h[r]);
+    w[r] = speed.mean(win[r].from, win[r].to);
     // Rates of change over the last 0.1 s: a step's transient stays visible for that long.
     const std::size_t j = row_at(t, grid[r] - 0.1);
     const double span = std::max(t[i] - t[j], 1e-9);

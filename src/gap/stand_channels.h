@@ -2,8 +2,9 @@
 // The residual channels of a stand comparison (measured stand log vs the model's, both in
 // gap/stand_log.h's format) on a common time grid. The load cell's record is dominated by
 // once-per-revolution content (a blade imbalance's rotating force, the hinges' lead-lag), whose
-// phase is not reproducible between runs, so every channel is a mean over a window of two
-// revolutions (from the logged rotor speed) around the grid time, plus:
+// phase is not reproducible between runs, so every channel is a mean over two whole revolutions
+// around the grid time (cut at blade 1's passes through angle 0 in the logged encoder angle),
+// plus:
 //   moment_along_command, moment_across_command   N m: the in-plane moment resolved along the
 //       direction the command asks for and 90 deg ahead of it. phi is where the disc is to carry
 //       more thrust (StandMeasurement::thrust_azimuth_deg), so the commanded moment points at

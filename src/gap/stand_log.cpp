@@ -62,6 +62,7 @@ io::FlightLog run_stand_protocol(const StandProtocol& p, const EffectOverlay& ex
   log.data.assign(log.columns.size(), std::vector<double>(samples));
   auto& col = log.data;
 
+  std::vector<double> encoder_speed(samples);  // the measured record's rotor speed
   rig.begin(point_of(p.segments.front(), p.gamma0_deg));
   long step = 0;
   for (long k = 0; k < samples; ++k) {
@@ -82,6 +83,7 @@ io::FlightLog run_stand_protocol(const StandProtocol& p, const EffectOverlay& ex
     const double angle = std::fmod(rig.rotor_angle_rad(), 2 * M_PI);
     col[c++][k] = angle < 0 ? angle + 2 * M_PI : angle;
     col[c++][k] = rig.rotor_speed_rad_s();
+    encoder_speed[k] = rig.estimated_speed_rad_s();
     for (int i = 0; i < 3; ++i) col[c++][k] = force[i] / steps_per_sample;
     for (int i = 0; i < 3; ++i) col[c++][k] = torque[i] / steps_per_sample;
     col[c++][k] = power.battery_voltage(d);
@@ -102,6 +104,7 @@ io::FlightLog run_stand_protocol(const StandProtocol& p, const EffectOverlay& ex
   add("battery_a", noise->battery_a_sigma);
   const double lsb = 2 * M_PI / std::ldexp(1.0, noise->encoder_bits);
   for (double& x : col[4]) x = std::floor(x / lsb) * lsb;
+  col[5] = encoder_speed;
   return log;
 }
 

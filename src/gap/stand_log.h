@@ -8,7 +8,9 @@
 //   phi            rad: the commanded moment direction (as the protocol gives it, within +-2 pi)
 //   rotor_angle    rad in [0, 2 pi): blade 1's angle about the thrust axis (measured: the 12-bit
 //                  AS5600 count, as gap/measurement.h quantises the flight's encoders)
-//   rotor_speed    rad/s, positive in the spin direction
+//   rotor_speed    rad/s, positive in the spin direction (measured: the stand firmware's estimate
+//                  from the AS5600 readings, fsw/rotor_angle_estimator.h, which carries the
+//                  encoder's quantisation and a ~5 ms low-pass; a seed does not change it)
 //   force_{x,y,z}  N:   the wrench the rotor assembly exerts on the stand, tared at rest, in the
 //   torque_{x,y,z} N m: load cell's axes (= world: thrust along +z), the moment about the load
 //                  cell's site (the hub is 35 mm above it on test_stand.xml). Each sample is the
@@ -42,7 +44,7 @@ struct StandNoise {
 
 // Flies the protocol on the stand (the protocol's model, its overlays, its inline effects with
 // `extra` merged over them) and returns the log at the load-cell rate. noise == nullptr: the
-// ideal record (true rotor angle, noise-free wrench and battery); else measured with that noise,
+// ideal record (true rotor angle and speed, noise-free wrench and battery); else measured with that noise,
 // drawn from `seed` (the stand's physics has no noise of its own: the seed only draws this).
 // Throws if the load-cell rate does not divide the physics rate.
 io::FlightLog run_stand_protocol(const StandProtocol& protocol, const EffectOverlay& extra, std::uint64_t seed,
