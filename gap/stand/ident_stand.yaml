@@ -1,5 +1,5 @@
 # Stand identification protocol (issue 12 §2 `synth --stand`): one rotor on the 6-axis load
-# cell (mjcf/test_stand.xml), 11 s, for the library entries a stand can see (gap/library.yaml):
+# cell (mjcf/test_stand.xml), 10.9 s, for the library entries a stand can see (gap/library.yaml):
 #   esc_lag.tau_s, encoder.filter_delay_s, encoder.offset_residual_deg,
 #   blade_hinge.frictionloss_nm, blade_mass_imbalance.delta_kg,
 #   rotor_thrust_loss.fraction (the stand's rotor is rotor 1: only the first value acts),
@@ -29,17 +29,26 @@ segments:
   - {duration: 0.6, throttle: 0.56, amplitude: 0.08, phase_deg: 90}
   - {duration: 0.6, throttle: 0.56, amplitude: 0.08, phase_deg: 180}
   - {duration: 0.6, throttle: 0.56, amplitude: 0.08, phase_deg: 270}
-  # Cyclic at a lower and a higher rotor speed: the encoder delay's and the ESC lag's rotation
-  # scale with omega, the offset's does not; the moment's size against the thrust tells a
-  # thrust loss (both fall together) from a lag or friction (the moment alone).
-  - {duration: 0.6, throttle: 0.45, amplitude: 0.08, phase_deg: 0}
-  - {duration: 0.6, throttle: 0.45, amplitude: 0.08, phase_deg: 90}
-  - {duration: 0.6, throttle: 0.70, amplitude: 0.08, phase_deg: 0}
-  - {duration: 0.6, throttle: 0.70, amplitude: 0.08, phase_deg: 90}
+  # Cyclic at a lower and a higher rotor speed (362 and 783 rad/s against 544 at hover): the
+  # encoder delay's and the ESC lag's rotation scale with omega, the offset's does not; the
+  # moment's size against the thrust tells a thrust loss (both fall together) from a lag or
+  # friction (the moment alone). A at most ~0.15 C: at A = 0.08 on C = 0.40 (and 0.14 on 0.56)
+  # the lead-lag motion breaks into a ~30-50 N rotating in-plane force that rings on for
+  # seconds, through which any small change of the model changes the rest of the record. A
+  # throttle step with the cyclic on sets it off too (C 0.35 -> 0.85 at A 0.08: 5 N nominally,
+  # 25 N with a 10 % thrust loss), so each speed is reached without cyclic first.
+  - {duration: 0.3, throttle: 0.35}
+  - {duration: 0.6, throttle: 0.35, amplitude: 0.05, phase_deg: 0}
+  - {duration: 0.6, throttle: 0.35, amplitude: 0.05, phase_deg: 90}
+  - {duration: 0.3, throttle: 0.85}
+  - {duration: 0.6, throttle: 0.85, amplitude: 0.08, phase_deg: 0}
+  - {duration: 0.6, throttle: 0.85, amplitude: 0.08, phase_deg: 90}
   # Amplitude steps at hover: hinge friction is a Coulomb threshold, so it takes a larger share
   # of a small cyclic than of a large one, where an ESC lag or a thrust loss scale the moment by
-  # the same factor at every amplitude.
+  # the same factor at every amplitude. 0.11 at most: the moment already saturates there
+  # (0.40 / 0.48 / 0.51 N m at A = 0.08 / 0.10 / 0.11), and 0.14 breaks the lead-lag motion (above).
+  - {duration: 0.3, throttle: 0.56}
   - {duration: 0.6, throttle: 0.56, amplitude: 0.03, phase_deg: 0}
-  - {duration: 0.6, throttle: 0.56, amplitude: 0.14, phase_deg: 0}
+  - {duration: 0.6, throttle: 0.56, amplitude: 0.11, phase_deg: 0}
   # Back to hover without cyclic: the steady references once more (the pack has drained a little).
   - {duration: 0.6, throttle: 0.56}

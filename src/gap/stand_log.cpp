@@ -1,6 +1,7 @@
 #include "gap/stand_log.h"
 
 #include <cmath>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -52,7 +53,13 @@ io::FlightLog run_stand_protocol(const StandProtocol& p, const EffectOverlay& ex
   StandOptions options;
   options.spin_up_s = p.spin_up_s;
   options.use_encoder = p.use_encoder;
-  StandRig rig(std::move(model), options);
+  std::optional<StandRig> made;
+  try {
+    made.emplace(std::move(model), options);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(p.file.string() + ": model " + p.model.string() + " is not a test stand: " + e.what());
+  }
+  StandRig& rig = *made;
   const Powertrain& power = rig.simulation().powertrain();
   const mjData* d = rig.simulation().data();
 
@@ -91,20 +98,23 @@ io::FlightLog run_stand_protocol(const StandProtocol& p, const EffectOverlay& ex
   }
   if (!noise) return log;
 
+  auto column = [&](const std::string& name) -> std::vector<double>& {
+    for (std::size_t c = 0; c < log.columns.size(); ++c)
+      if (log.columns[c] == name) return col[c];
+    throw std::logic_error("stand log: no column " + name);
+  };
   std::mt19937_64 rng(seed ^ 0x7374616e64ULL);  // "stand": independent of other noise streams
   std::normal_distribution<double> normal(0.0, 1.0);
   auto add = [&](const char* name, double sigma) {
-    for (std::size_t c = 0; c < log.columns.size(); ++c)
-      if (log.columns[c] == name)
-        for (double& x : col[c]) x += sigma * normal(rng);
+    for (double& x : column(name)) x += sigma * normal(rng);
   };
   for (const char* f : {"force_x", "force_y", "force_z"}) add(f, noise->force_sigma_n);
   for (const char* t : {"torque_x", "torque_y", "torque_z"}) add(t, noise->torque_sigma_n_m);
   add("battery_v", noise->battery_v_sigma);
   add("battery_a", noise->battery_a_sigma);
   const double lsb = 2 * M_PI / std::ldexp(1.0, noise->encoder_bits);
-  for (double& x : col[4]) x = std::floor(x / lsb) * lsb;
-  col[5] = encoder_speed;
+  for (double& x : column("rotor_angle")) x = std::floor(x / lsb) * lsb;
+  column("rotor_speed") = encoder_speed;
   return log;
 }
 

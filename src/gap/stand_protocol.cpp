@@ -74,6 +74,7 @@ StandProtocol load_stand_protocol(const std::filesystem::path& file, const std::
     const YAML::Node list = r.get("overlays");
     if (!list.IsSequence()) r.fail(list, "key 'overlays': expected a list of overlay files");
     for (const auto& n : list) {
+      if (!n.IsScalar()) r.fail(n, "key 'overlays': expected file names");
       p.overlays.push_back(resolve_data_path(dir, n.as<std::string>()));
       if (!std::filesystem::exists(p.overlays.back())) r.fail(n, "overlay file not found: " + p.overlays.back().string());
     }
