@@ -1,6 +1,8 @@
 // Stand protocols and stand logs (issue 12 §2 `synth --stand`): the protocol loader's errors,
 // the time-resolved log against StandRig::measure, the load-cell noise, the reader's checks,
-// the sensitivity of the log to an encoder delay and an ESC lag, and `synth --stand`'s files.
+// the sensitivity of the log to an encoder delay and an ESC lag, the shipped identification
+// protocol's signatures (gap/stand/ident_stand.yaml, ~20 s of the file's ~27 s), and
+// `synth --stand`'s files.
 // Numbers measured on the development machine are in the comments next to their tolerances.
 #include <gtest/gtest.h>
 
