@@ -8,8 +8,9 @@
 #   range    the physically plausible values, for every component (the fit is bounded by it,
 #            `gap-eval` draws hidden values from it)
 #   fit      false: held at the model's value, written to the overlay but not fitted
-# `experiments`: scenarios (under scenarios/) that excite the effect, the first one being
-# where `gap-eval` hides it. `separates`: why these experiments tell it from its neighbours.
+# `experiments`: scenarios and stand protocols (under scenarios/; protocols under stand/) that
+# excite the effect, the first one being where `gap-eval` hides it. `separates`: why these
+# experiments tell it from its neighbours.
 entries:
   - name: esc_lag
     description: first-order lag of the ESC between the throttle command and the applied voltage (firmware throttle filtering)
@@ -19,7 +20,7 @@ entries:
     # CEA first: under SEA the lag also filters the once-per-revolution throttle modulation the
     # cyclic comes from (at 90 rev/s a 15 ms lag passes 1/8.5 of it, 83 deg late), and every
     # hidden value >= 15 ms drawn on the SEA flight lost the aircraft (docs/gap.md)
-    experiments: [gap/ident_hover_cea.yaml, gap/ident_hover_sea.yaml]
+    experiments: [stand/ident_stand.yaml, gap/ident_hover_cea.yaml, gap/ident_hover_sea.yaml]
     separates: the climb step's thrust response (U vs rotor_speed) lags; a slow servo only moves the elevons
 
   - name: encoder_delay
@@ -27,15 +28,15 @@ entries:
     source: AS5600 datasheet (ams, rev 1-06), slow-filter settings SF = 16x/8x/4x/2x with step response 2.2/1.1/0.55/0.286 ms; 0-2.5 ms
     parameters:
       - {key: encoder.filter_delay_s, absent: 0, range: [0, 0.0025]}
-    experiments: [gap/ident_hover_sea.yaml]
-    separates: the phase error grows with rotor speed (the climb) where a fixed offset does not
+    experiments: [stand/ident_stand.yaml, gap/ident_hover_sea.yaml]
+    separates: the moment turns by omega tau, growing with rotor speed (the stand's cyclic at 362 and 783 rad/s, the climb) where a fixed offset does not
 
   - name: encoder_offset
     description: residual encoder mounting offset after calibration, which rotates the cyclic moment's axis
     source: PULSAR calibration of the AS5600 zero on a 6-axis stand; a residual of a few degrees (12-bit quantisation 0.09 deg, magnet placement); -10..10 deg catalogue, bundled 0.5 deg
     parameters:
       - {key: encoder.offset_residual_deg, absent: 0.5, range: [-8, 8]}
-    experiments: [gap/ident_hover_sea.yaml]
+    experiments: [stand/ident_stand.yaml, gap/ident_hover_sea.yaml]
     separates: the moment axis turns by the same angle at every rotor speed
 
   - name: com_offset
@@ -51,7 +52,7 @@ entries:
     source: ball + thrust bearings mu ~ 0.0015 (bundled 1.5e-3 N m); a plain bushing or a tight grip 5-10x more; 0-0.02 N m
     parameters:
       - {key: blade_hinge.frictionloss_nm, absent: 0.0015, range: [0, 0.02]}
-    experiments: [gap/ident_hover_sea.yaml]
+    experiments: [stand/ident_stand.yaml, gap/ident_hover_sea.yaml]
     separates: only the SEA pitch authority changes; the CEA flight is blind to it
 
   - name: blade_mass_imbalance
@@ -59,7 +60,7 @@ entries:
     source: a chipped tip or a lost balance patch on 9-13 g blades; 0-4 g
     parameters:
       - {key: blade_mass_imbalance.delta_kg, absent: 0, range: [0, 0.004]}
-    experiments: [gap/ident_hover_sea.yaml, gap/ident_hover_cea.yaml]
+    experiments: [stand/ident_stand.yaml, gap/ident_hover_sea.yaml, gap/ident_hover_cea.yaml]
     separates: vibration level in the accelerometer at rotor 1's speed; nothing in the trim
 
   - name: rotor_thrust_loss
@@ -75,7 +76,7 @@ entries:
     source: 6S 2600 mAh new ~20-40 mOhm (bundled 0.04), aged 2-4x; 0.02-0.2 Ohm
     parameters:
       - {key: battery.internal_resistance_ohm, absent: 0.04, range: [0.02, 0.2]}
-    experiments: [gap/ident_hover_sea.yaml, gap/ident_hover_cea.yaml]
+    experiments: [stand/ident_stand.yaml, gap/ident_hover_sea.yaml, gap/ident_hover_cea.yaml]
     separates: battery_v falls with battery_a; a mass error raises battery_a without the extra sag
 
   - name: elevon_ground_effect

@@ -1,7 +1,7 @@
 // Stand protocols and stand logs (issue 12 §2 `synth --stand`): the protocol loader's errors,
 // the time-resolved log against StandRig::measure, the load-cell noise, the reader's checks,
 // the sensitivity of the log to an encoder delay and an ESC lag, the shipped identification
-// protocol's signatures (gap/stand/ident_stand.yaml, ~20 s of the file's ~27 s), and
+// protocol's signatures (scenarios/stand/ident_stand.yaml, ~20 s of the file's ~27 s), and
 // `synth --stand`'s files.
 // Numbers measured on the development machine are in the comments next to their tolerances.
 #include <gtest/gtest.h>
@@ -346,7 +346,7 @@ TEST(GapStandLog, EscLagDelaysTheSpeedResponseToAThrottleStep) {
 // load-cell noise, and no two move them alike.
 
 TEST(GapStandIdentProtocol, EachLibraryEntryLeavesItsOwnSignature) {
-  const StandProtocol p = load_stand_protocol(std::filesystem::path(HONGSIM_SOURCE_DIR) / "gap" / "stand" / "ident_stand.yaml");
+  const StandProtocol p = load_stand_protocol(std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios" / "stand" / "ident_stand.yaml");
   EXPECT_NEAR(p.duration_s(), 10.9, 1e-9);
   const StandNoise nz;
   const auto started = std::chrono::steady_clock::now();

@@ -131,5 +131,33 @@ TEST(GapEval, FastSubsetNamesAHiddenPayloadFirst) {
   EXPECT_EQ(again["cases"], j["cases"]);
 }
 
+// The stand side of gap-eval: an encoder delay hidden in a stand log, named among the entries a
+// stand can tell apart from it (the offset turns the moment alike at one speed, the ESC lag
+// turns and shrinks it), plus a stand null case.
+TEST(GapEval, FastStandSubsetNamesAHiddenEncoderDelayFirstAndANullNothing) {
+  const ScratchDir scratch("gap_eval_stand");
+  GapEvalOptions o;
+  o.out_dir = scratch.path;
+  o.entries = {"encoder_delay"};
+  o.library_entries = {"encoder_delay", "encoder_offset", "esc_lag"};
+  o.seeds = 1;
+  o.null_cases = 1;
+  o.pairs = false;
+  o.out_of_library = false;
+  o.bootstrap = 50;
+  o.quiet = true;
+  const nlohmann::json j = run_gap_eval(o);
+  ASSERT_EQ(j["errors"], 0) << j["cases"].dump();
+  const auto& e = j["entries"]["encoder_delay"];
+  EXPECT_EQ(e["named_first_rate"], 1.0) << j["cases"].dump();
+  EXPECT_EQ(e["parameter_ok_rate"], 1.0) << j["cases"].dump();
+  EXPECT_GE(e["median_shrink"].get<double>(), 0.5);
+  for (const auto& c : j["cases"]) {
+    if (c["id"] == "null_stand_1") {
+      EXPECT_EQ(c["verdict"], "none") << c.dump();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hongsim::gap

@@ -23,7 +23,7 @@ void add_gap_eval_command(CLI::App& app) {
   cmd->add_option("--nulls", a->nulls, "null cases (default: --seeds)")->check(CLI::Range(0, 1000));
   cmd->add_flag("--no-pairs", a->no_pairs, "skip the pair cases");
   cmd->add_flag("--no-out-of-library", a->no_ool, "skip the out-of-library cases");
-  cmd->add_option("--set", a->sets, "override a key of every experiment: KEY=VALUE (e.g. duration=5)");
+  cmd->add_option("--set", a->sets, "override a key of every flight scenario: KEY=VALUE (e.g. duration=5; stand protocols run as shipped)");
   cmd->add_option("--threads", a->threads, "parallel replays inside each gap run")->capture_default_str()->check(CLI::Range(1, 64));
   cmd->add_option("--bootstrap", a->bootstrap, "bootstrap resamples per gap run")->capture_default_str()->check(CLI::Range(0, 100000));
   cmd->add_flag("--quiet", a->quiet, "no progress output");

@@ -75,6 +75,8 @@ const LibraryEntry& EffectLibrary::entry(const std::string& name) const {
   throw std::runtime_error(file.string() + ": no entry '" + name + "' (known: " + known + ")");
 }
 
+bool is_stand_experiment(const std::string& experiment) { return experiment.rfind("stand/", 0) == 0; }
+
 std::filesystem::path bundled_library_path() { return std::filesystem::path(HONGSIM_SOURCE_DIR) / "gap" / "library.yaml"; }
 
 EffectLibrary load_library(const std::filesystem::path& file) {

@@ -21,7 +21,7 @@ struct LibraryParameter {
 struct LibraryEntry {
   std::string name, description, source, separates;
   std::vector<LibraryParameter> parameters;
-  std::vector<std::string> experiments;  // scenario files, relative to scenarios/
+  std::vector<std::string> experiments;  // scenario files and stand protocols (stand/...), relative to scenarios/
   int fitted_size() const;               // components of the fitted parameters
 };
 
@@ -33,6 +33,10 @@ struct EffectLibrary {
 
 // The bundled library (gap/library.yaml in the source tree).
 std::filesystem::path bundled_library_path();
+
+// A library experiment under scenarios/stand/ is a stand protocol (gap/stand_protocol.h), any
+// other a flight scenario.
+bool is_stand_experiment(const std::string& experiment);
 // Reads and checks a library: every key must be in the parameter catalogue with a range that
 // lies inside the catalogue's, absent values inside the range, names unique.
 EffectLibrary load_library(const std::filesystem::path& file);

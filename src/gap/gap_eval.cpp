@@ -8,6 +8,7 @@
 
 #include "gap/effect_library.h"
 #include "gap/gap_workflow.h"
+#include "gap/stand_protocol.h"
 #include "gap/replay.h"
 #include "gap/synth.h"
 #include "io/atomic_file.h"
@@ -16,10 +17,13 @@
 #include "io/read_file.h"
 #include "sim/model.h"
 #include "sim/params.h"
+#include "sim/scenario.h"
 
 namespace hongsim::gap {
 namespace {
 
+constexpr const char* kNullFlight = "gap/ident_hover_sea.yaml";  // where null cases fly
+constexpr const char* kNullStand = "stand/ident_stand.yaml";
 constexpr double kMinDistance = 0.25;  // a hidden value lies at least this share of its range from absent
 
 struct EvalCase {
@@ -34,11 +38,29 @@ std::filesystem::path scenario_path(const std::string& rel) {
   return std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios" / rel;
 }
 
-// Every library entry's fitted parameters at their absent values.
-EffectOverlay nominal_overlay(const EffectLibrary& lib) {
+// Every library entry's fitted parameters at their absent values, for the entries whose
+// parameters the experiment's model has (the stand has no elevons, servos or airframe).
+EffectOverlay nominal_overlay(const EffectLibrary& lib, const mjModel* m) {
   EffectOverlay o;
-  for (const auto& e : lib.entries) o = merge_overlays(o, entry_overlay(e, absent_values(e)));
+  for (const auto& e : lib.entries) {
+    bool acts = true;
+    for (const auto& p : e.parameters) acts = acts && has_param(m, p.key);
+    if (acts) o = merge_overlays(o, entry_overlay(e, absent_values(e)));
+  }
   return o;
+}
+
+ModelPtr experiment_model(const std::string& experiment) {
+  if (is_stand_experiment(experiment)) {
+    const StandProtocol p = load_stand_protocol(scenario_path(experiment));
+    ModelPtr m = load_model(p.model);
+    for (const auto& ov : p.overlays) apply_overlay_file(m.get(), ov);
+    return m;
+  }
+  const Scenario s = load_scenario(scenario_path(experiment));
+  ModelPtr m = load_model(s.model);
+  for (const auto& ov : s.overlays) apply_overlay_file(m.get(), ov);
+  return m;
 }
 
 std::vector<double> draw_hidden(const LibraryEntry& e, std::mt19937_64& rng) {
@@ -137,9 +159,13 @@ nlohmann::json score_case(const EvalCase& c, const nlohmann::json& g, const Effe
 nlohmann::json run_gap_eval(const GapEvalOptions& o) {
   const EffectLibrary lib = load_library(bundled_library_path());
   std::filesystem::create_directories(o.out_dir);
-  const EffectOverlay nominal = nominal_overlay(lib);
-  const auto nominal_path = o.out_dir / "nominal.yaml";
-  write_overlay_file(nominal_path, nominal, "gap-eval's nominal model: every library entry at its absent value");
+  // The nominal model per kind of experiment: flights and the stand.
+  const EffectOverlay nominal_flight = nominal_overlay(lib, experiment_model(kNullFlight).get());
+  const EffectOverlay nominal_stand = nominal_overlay(lib, experiment_model(kNullStand).get());
+  const auto nominal_flight_path = o.out_dir / "nominal.yaml", nominal_stand_path = o.out_dir / "nominal_stand.yaml";
+  write_overlay_file(nominal_flight_path, nominal_flight, "gap-eval's nominal model: every library entry at its absent value");
+  write_overlay_file(nominal_stand_path, nominal_stand,
+                     "gap-eval's nominal stand model: every library entry the stand has at its absent value");
 
   std::vector<EvalCase> cases;
   std::vector<std::string> names = o.entries;
@@ -162,7 +188,10 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
     }
   }
   const int nulls = o.null_cases < 0 ? o.seeds : o.null_cases;
-  for (int k = 1; k <= nulls; ++k) cases.push_back({"null_" + std::to_string(k), "null", "gap/ident_hover_sea.yaml", {}, {}, {}, 200ULL + k});
+  for (int k = 1; k <= nulls; ++k) {
+    cases.push_back({"null_" + std::to_string(k), "null", kNullFlight, {}, {}, {}, 200ULL + k});
+    cases.push_back({"null_stand_" + std::to_string(k), "null", kNullStand, {}, {}, {}, 250ULL + k});
+  }
   if (o.pairs) {
     // Two effects on different axes: thrust (mass) with the rate sensor; roll trim with a drift.
     const std::vector<std::pair<std::string, std::string>> pairs = {{"mass_error", "gyro_bias"},
@@ -183,7 +212,9 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
     const std::vector<std::tuple<std::string, std::string, EffectOverlay>> ool = {
         {"collective", "gap/ident_hover_sea.yaml", {{"blade_element", {{"collective_offset_deg", {1.5}}}}}},
         {"elevon_chord", "gap/ident_hover_cea.yaml", {{"wing_aero", {{"elevon.chord", {0.036}}}}}},
-        {"uniform_inflow", "gap/ident_hover_sea.yaml", {{"induced_inflow", {{"model", {1}}}}}}};
+        {"uniform_inflow", "gap/ident_hover_sea.yaml", {{"induced_inflow", {{"model", {1}}}}}},
+        // On the stand: the same collective change (no entry adds thrust per throttle there either).
+        {"stand_collective", kNullStand, {{"blade_element", {{"collective_offset_deg", {1.5}}}}}}};
     for (int k = 1; k <= o.seeds; ++k)
       for (std::size_t p = 0; p < ool.size(); ++p)
         cases.push_back({"ool_" + std::get<0>(ool[p]) + "_" + std::to_string(k), "out_of_library", std::get<1>(ool[p]), {},
@@ -205,22 +236,36 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
     if (!o.quiet) std::fprintf(stderr, "hongsim gap-eval: case %zu/%zu %s\n", i + 1, cases.size(), c.id.c_str());
     nlohmann::json s;
     try {
-      SynthOptions so;
-      so.scenario = scenario_path(c.scenario);
-      so.sets = o.sets;
-      so.quiet = true;
-      so.seed = c.seed;
-      so.out_dir = dir / "measured";
+      const bool stand = is_stand_experiment(c.scenario);
+      const EffectOverlay& nominal = stand ? nominal_stand : nominal_flight;
+      // Synthesises the case's record with `truth` hidden, from `seed`, into `out`.
+      auto synth = [&](const EffectOverlay& truth, std::uint64_t seed, const std::filesystem::path& out) {
+        if (stand) {
+          StandSynthOptions so;
+          so.protocol = scenario_path(c.scenario);
+          so.seed = seed;
+          so.out_dir = out;
+          so.truth_inline = merge_overlays(nominal, truth);
+          return synthesize_stand(so);
+        }
+        SynthOptions so;
+        so.scenario = scenario_path(c.scenario);
+        so.sets = o.sets;
+        so.quiet = true;
+        so.seed = seed;
+        so.out_dir = out;
+        so.truth_inline = merge_overlays(nominal, truth);
+        return synthesize(so);
+      };
       // A hidden value can be one this aircraft's controllers cannot fly with (a 40 ms ESC lag
       // flips it over in the pre-roll): a lost flight is no measurement anyone would fit, so
-      // such a value is recorded and another drawn.
+      // such a value is recorded and another drawn. (A stand cannot be lost.)
       EvalCase drawn = c;
       nlohmann::json lost = nlohmann::json::array();
       std::filesystem::path measured;
       for (int attempt = 0;; ++attempt) {
-        so.truth_inline = merge_overlays(nominal, drawn.truth);
-        measured = synthesize(so);
-        if (!flight_lost(measured)) break;
+        measured = synth(drawn.truth, c.seed, dir / "measured");
+        if (stand || !flight_lost(measured)) break;
         lost.push_back(drawn.kind == "entry" ? nlohmann::json(drawn.truth_values) : nlohmann::json(drawn.id));
         if (drawn.kind != "entry" || attempt >= kMaxRedraws)
           throw std::runtime_error("the hidden effect loses the aircraft (attitude error > 60 deg)");
@@ -228,15 +273,13 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
         drawn.truth_values = draw_hidden(lib.entry(c.hidden[0]), rng);
         drawn.truth = entry_overlay(lib.entry(c.hidden[0]), drawn.truth_values);
       }
-      so.seed = c.seed + 50000;
-      so.out_dir = dir / "holdout";
-      const auto holdout = synthesize(so);
+      const auto holdout = synth(drawn.truth, c.seed + 50000, dir / "holdout");
       GapOptions go;
       go.measured = measured;
       go.holdout = holdout;
-      go.scenario = scenario_path(c.scenario);
-      go.sets = o.sets;
-      go.model_overlays = {nominal_path};
+      (stand ? go.stand_protocol : go.scenario) = scenario_path(c.scenario);
+      if (!stand) go.sets = o.sets;
+      go.model_overlays = {stand ? nominal_stand_path : nominal_flight_path};
       go.entries = o.library_entries;
       go.out_dir = dir / "gap";
       go.threads = o.threads;

@@ -22,7 +22,7 @@ struct GapEvalOptions {
   int seeds = 5;                     // cases per entry
   int null_cases = -1;               // -1: `seeds`
   bool pairs = true, out_of_library = true;
-  std::vector<std::string> sets;     // --set on every experiment (e.g. duration=5 for a quick run)
+  std::vector<std::string> sets;     // --set on every flight scenario (e.g. duration=5 for a quick run)
   int threads = 2;
   int bootstrap = 100;
   bool quiet = false;

@@ -16,6 +16,7 @@
 #include "gap/gap_report.h"
 #include "gap/localise.h"
 #include "gap/replay.h"
+#include "gap/stand_experiment.h"
 #include "gap/statistics.h"
 #include "io/json_file.h"
 #include "sim/model.h"
@@ -144,7 +145,11 @@ Gap gap_of(const Eigen::MatrixXd& resid, const std::vector<ChannelStats>& st, co
 std::unique_ptr<Experiment> make_experiment(const GapOptions& o, const EffectOverlay& model_overlay) {
   if (o.scenario.empty() == o.stand_protocol.empty())
     throw std::runtime_error("gap: give the experiment as either a scenario or a stand protocol");
-  if (!o.stand_protocol.empty()) throw std::runtime_error("gap: --stand is not available in this build yet");
+  if (!o.stand_protocol.empty()) {
+    StandProtocol p = load_stand_protocol(o.stand_protocol, o.sets);
+    p.effects = merge_overlays(p.effects, model_overlay);
+    return std::make_unique<StandExperiment>(std::move(p));
+  }
   Scenario s = load_scenario(o.scenario, o.sets);
   s.effects = merge_overlays(s.effects, model_overlay);
   return std::make_unique<FlightExperiment>(std::move(s), flight_comparison(o.compare));
