@@ -10,6 +10,7 @@
 #include <set>
 
 #include "gap/effect_library.h"
+#include "gap/stand_protocol.h"
 #include "sim/model.h"
 #include "sim/params.h"
 #include "sim/scenario.h"
@@ -123,15 +124,22 @@ TEST(GapLibrary, EntryOverlayAndAbsentValuesFollowTheFittedComponents) {
     EXPECT_NO_THROW(apply_overlay(m.get(), entry_overlay(e, absent_values(e)), e.name)) << e.name;
 }
 
-TEST(GapLibrary, EveryExperimentLoadsAsAScenario) {
+TEST(GapLibrary, EveryExperimentLoadsAsAScenarioOrAStandProtocol) {
   const EffectLibrary lib = load_library(bundled_library_path());
   std::set<std::string> files;
   for (const auto& e : lib.entries) files.insert(e.experiments.begin(), e.experiments.end());
+  int stand = 0;
   for (const auto& f : files) {
     const auto path = std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios" / f;
     ASSERT_TRUE(std::filesystem::exists(path)) << path;
-    EXPECT_NO_THROW(load_scenario(path)) << f;
+    if (is_stand_experiment(f)) {
+      ++stand;
+      EXPECT_NO_THROW(load_stand_protocol(path)) << f;
+    } else {
+      EXPECT_NO_THROW(load_scenario(path)) << f;
+    }
   }
+  EXPECT_GE(stand, 1);  // the stand-side entries hide on a stand protocol first
 }
 
 // A minimal valid library with `entry_text` spliced into its one entry.

@@ -10,7 +10,7 @@ void add_gap_eval_command(CLI::App& app) {
       "gap-eval", "Score the gap workflow on hidden effects: per library entry a hidden value on its experiment, plus "
                   "null, pair and out-of-library cases; resumable (finished cases are kept)");
   struct Args {
-    std::string out = "out/gap_eval";
+    std::string out = "out/gap_eval", only = "all";
     std::vector<std::string> entries, library, sets;
     int seeds = 5, nulls = -1, threads = 2, bootstrap = 100;
     bool no_pairs = false, no_ool = false, quiet = false;
@@ -23,6 +23,8 @@ void add_gap_eval_command(CLI::App& app) {
   cmd->add_option("--nulls", a->nulls, "null cases (default: --seeds)")->check(CLI::Range(0, 1000));
   cmd->add_flag("--no-pairs", a->no_pairs, "skip the pair cases");
   cmd->add_flag("--no-out-of-library", a->no_ool, "skip the out-of-library cases");
+  cmd->add_option("--only", a->only, "only the cases on flights or on the stand")
+      ->capture_default_str()->check(CLI::IsMember({"all", "flight", "stand"}));
   cmd->add_option("--set", a->sets, "override a key of every flight scenario: KEY=VALUE (e.g. duration=5; stand protocols run as shipped)");
   cmd->add_option("--threads", a->threads, "parallel replays inside each gap run")->capture_default_str()->check(CLI::Range(1, 64));
   cmd->add_option("--bootstrap", a->bootstrap, "bootstrap resamples per gap run")->capture_default_str()->check(CLI::Range(0, 100000));
@@ -36,6 +38,7 @@ void add_gap_eval_command(CLI::App& app) {
     o.null_cases = a->nulls;
     o.pairs = !a->no_pairs;
     o.out_of_library = !a->no_ool;
+    o.only = a->only;
     o.sets = a->sets;
     o.threads = a->threads;
     o.bootstrap = a->bootstrap;

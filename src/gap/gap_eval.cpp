@@ -221,6 +221,13 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
                          std::get<2>(ool[p]), {}, 400ULL + 10 * k + p});
   }
 
+  if (o.only != "all") {
+    if (o.only != "flight" && o.only != "stand") throw std::runtime_error("gap-eval: --only must be all, flight or stand");
+    std::vector<EvalCase> kept;
+    for (const auto& c : cases)
+      if (is_stand_experiment(c.scenario) == (o.only == "stand")) kept.push_back(c);
+    cases = kept;
+  }
   nlohmann::json scores = nlohmann::json::array();
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const EvalCase& c = cases[i];
@@ -300,6 +307,7 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
   // Aggregate.
   nlohmann::json per_entry = nlohmann::json::object();
   std::vector<double> shrinks;
+  nlohmann::json null_by_experiment = nlohmann::json::object();
   int null_n = 0, null_ok = 0, pair_n = 0, pair_ok = 0, ool_n = 0, ool_ok = 0, errors = 0;
   for (const auto& s : scores) {
     if (s.contains("error")) { ++errors; continue; }
@@ -315,6 +323,8 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
       shrinks.push_back(s["shrink"].get<double>());
     } else if (kind == "null") {
       ++null_n; null_ok += s["ok"].get<bool>();
+      auto& k = null_by_experiment[s["scenario"].get<std::string>()];
+      k = {{"cases", k.value("cases", 0) + 1}, {"none", k.value("none", 0) + (s["ok"].get<bool>() ? 1 : 0)}};
     } else if (kind == "pair") {
       ++pair_n; pair_ok += s["ok"].get<bool>();
     } else {
@@ -333,7 +343,8 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
   nlohmann::json j;
   j["entries"] = per_entry;
   j["median_shrink"] = median(shrinks);
-  j["null"] = {{"cases", null_n}, {"none_rate", null_n ? double(null_ok) / null_n : NAN}, {"false_alarm_rate", null_n ? 1 - double(null_ok) / null_n : NAN}};
+  j["null"] = {{"cases", null_n}, {"none_rate", null_n ? double(null_ok) / null_n : NAN}, {"false_alarm_rate", null_n ? 1 - double(null_ok) / null_n : NAN},
+               {"by_experiment", null_by_experiment}};
   j["pairs"] = {{"cases", pair_n}, {"both_named_rate", pair_n ? double(pair_ok) / pair_n : NAN}};
   j["out_of_library"] = {{"cases", ool_n}, {"unexplained_rate", ool_n ? double(ool_ok) / ool_n : NAN}};
   j["errors"] = errors;

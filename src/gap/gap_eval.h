@@ -22,6 +22,7 @@ struct GapEvalOptions {
   int seeds = 5;                     // cases per entry
   int null_cases = -1;               // -1: `seeds`
   bool pairs = true, out_of_library = true;
+  std::string only = "all";          // all | flight | stand: the cases whose experiment is of this kind
   std::vector<std::string> sets;     // --set on every flight scenario (e.g. duration=5 for a quick run)
   int threads = 2;
   int bootstrap = 100;
