@@ -131,15 +131,15 @@ TEST(GapEval, FastSubsetNamesAHiddenPayloadFirst) {
   EXPECT_EQ(again["cases"], j["cases"]);
 }
 
-// The stand side of gap-eval: an encoder delay hidden in a stand log, named among the entries a
-// stand can tell apart from it (the offset turns the moment alike at one speed, the ESC lag
-// turns and shrinks it), plus a stand null case.
+// The stand side of gap-eval: an encoder delay hidden in a stand log, named against its closest
+// neighbour (an encoder offset turns the moment alike at one speed; only the protocol's two
+// speeds tell them apart), plus a stand null case.
 TEST(GapEval, FastStandSubsetNamesAHiddenEncoderDelayFirstAndANullNothing) {
   const ScratchDir scratch("gap_eval_stand");
   GapEvalOptions o;
   o.out_dir = scratch.path;
   o.entries = {"encoder_delay"};
-  o.library_entries = {"encoder_delay", "encoder_offset", "esc_lag"};
+  o.library_entries = {"encoder_delay", "encoder_offset"};
   o.seeds = 1;
   o.null_cases = 1;
   o.pairs = false;

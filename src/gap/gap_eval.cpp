@@ -324,7 +324,9 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
     } else if (kind == "null") {
       ++null_n; null_ok += s["ok"].get<bool>();
       auto& k = null_by_experiment[s["scenario"].get<std::string>()];
-      k = {{"cases", k.value("cases", 0) + 1}, {"none", k.value("none", 0) + (s["ok"].get<bool>() ? 1 : 0)}};
+      if (k.is_null()) k = {{"cases", 0}, {"none", 0}};
+      k["cases"] = k["cases"].get<int>() + 1;
+      k["none"] = k["none"].get<int>() + (s["ok"].get<bool>() ? 1 : 0);
     } else if (kind == "pair") {
       ++pair_n; pair_ok += s["ok"].get<bool>();
     } else {

@@ -37,39 +37,27 @@ std::size_t row_at(const std::vector<double>& t, double x) {
   return it == t.begin() ? 0 : static_cast<std::size_t>(it - t.begin()) - 1;
 }
 
-// The times blade 1 passes angle 0, from the logged (encoder) angle's wraps, interpolated
-// within the sample. Windows between them span whole revolutions of the rotor itself, so the
-// 1/rev content (a few tenths of a newton of rotating in-plane force from the lead-lag motion
-// alone) cancels in the means, and a model and a measured record cut the same revolutions even
-// where their speeds differ.
-std::vector<double> revolution_starts(const io::FlightLog& log) {
-  const auto& t = log.column("t");
-  const auto& a = log.column("rotor_angle");
-  std::vector<double> starts;
-  for (std::size_t r = 1; r < t.size(); ++r)
-    if (a[r] < a[r - 1] - M_PI) {
-      const double frac = (2 * M_PI - a[r - 1]) / (a[r] + 2 * M_PI - a[r - 1]);
-      starts.push_back(t[r - 1] + frac * (t[r] - t[r - 1]));
-    }
-  return starts;
-}
-
 struct Window { double from, to; };
 
-// Two whole revolutions centred on each grid time: from the revolution start before the nearest
-// one to the one after it.
+// Exactly two revolutions centred on each grid time, their length from the logged rotor speed
+// there: a mean over whole periods cancels the 1/rev and 2/rev content (a few tenths of a newton
+// of rotating in-plane force from the lead-lag motion alone) whatever its phase. The length
+// follows the speed smoothly, so a model's channels are smooth functions of its parameters (a
+// window cut at the encoder's wraps jumped by a revolution when a parameter moved the rotor's
+// phase, and finite differences saw the jump).
 std::vector<Window> windows(const io::FlightLog& log, const std::vector<double>& grid) {
-  const std::vector<double> starts = revolution_starts(log);
+  const auto& t = log.column("t");
+  const auto& speed = log.column("rotor_speed");
   std::vector<Window> w(grid.size());
+  std::size_t j = 0;
   for (std::size_t r = 0; r < grid.size(); ++r) {
     const double g = grid[r];
-    const auto it = std::lower_bound(starts.begin(), starts.end(), g);
-    std::size_t i = static_cast<std::size_t>(it - starts.begin());
-    if (i > 0 && (i == starts.size() || g - starts[i - 1] < starts[i] - g)) --i;  // the nearest start
-    if (starts.size() >= 3 && i >= 1 && i + 1 < starts.size() && starts[i + 1] - starts[i - 1] < 2 * kFallbackHalfWindow_s)
-      w[r] = {starts[i - 1], starts[i + 1]};
-    else
-      w[r] = {g - kFallbackHalfWindow_s, g + kFallbackHalfWindow_s};
+    while (j + 1 < t.size() && t[j + 1] <= g) ++j;
+    double omega = std::fabs(speed[j]);
+    if (j + 1 < t.size() && t[j + 1] > t[j])
+      omega += (std::fabs(speed[j + 1]) - omega) * std::clamp((g - t[j]) / (t[j + 1] - t[j]), 0.0, 1.0);
+    const double half = omega > 0 ? 2 * M_PI / omega : 1e300;  // two revolutions in all
+    w[r] = half < kFallbackHalfWindow_s ? Window{g - half, g + half} : Window{g - kFallbackHalfWindow_s, g + kFallbackHalfWindow_s};
   }
   return w;
 }
