@@ -420,12 +420,17 @@ GapResult run_gap(const GapOptions& o) {
       const auto old = std::find(use.begin(), use.end(), k);
       const double now = old == use.end() ? c.baseline : theta_fit[old - use.begin()];
       double start = now + lin[k];
-      // A scanned entry new to the model starts at its best scan point when that point explains
-      // the residual better than the nominal model: the scan has seen the cost, the secant only
-      // guesses it, and a delay's cost is rugged enough (stand: 577 / 3997 / 36 / 2374 x the
-      // floor at 0 / 0.5 / 1.0 / 1.5 ms) for a secant to start the fit in another basin.
+      // A scanned entry new to the model: the scan has seen the cost, the secant only guesses
+      // it. Where the best scan point explains the residual better than the nominal model, a
+      // secant more than one scan spacing from it is not trusted and the fit starts at that
+      // point: a delay's cost is rugged enough (stand: 577 / 3997 / 36 / 2374 x the floor at
+      // 0 / 0.5 / 1.0 / 1.5 ms) for a secant to start the fit in another basin, while near the
+      // best point the secant beats the grid.
       const int best = chosen_probe[k];
-      if (old == use.end() && scanned[k] && best >= 0 && probe_cost[best] < ms0) start = probes[best].value;
+      if (old == use.end() && scanned[k] && best >= 0 && probe_cost[best] < ms0) {
+        const double spacing = (c.hi - c.lo) / kScanPoints;
+        if (std::fabs(start - probes[best].value) > spacing) start = probes[best].value;
+      }
       fp.start.push_back(std::clamp(start, c.lo, c.hi));
       fp.lo.push_back(c.lo);
       fp.hi.push_back(c.hi);
