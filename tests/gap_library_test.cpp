@@ -15,6 +15,7 @@
 #include "sim/params.h"
 #include "sim/scenario.h"
 #include "support/error_of.h"
+#include "support/expect_contains.h"
 #include "support/scratch_dir.h"
 
 namespace hongsim::gap {
@@ -22,9 +23,6 @@ namespace {
 
 using testing_support::error_of;
 using testing_support::ScratchDir;
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "'" << (haystack) << "' lacks '" << (needle) << "'"
 
 // The table: name -> {key, components}.
 const std::map<std::string, std::vector<std::pair<std::string, int>>>& contract() {

@@ -12,6 +12,7 @@
 #include "gap/measured_log.h"
 #include "gap/measurement.h"
 #include "support/error_of.h"
+#include "support/expect_contains.h"
 #include "support/scratch_dir.h"
 
 namespace hongsim::gap {
@@ -19,9 +20,6 @@ namespace {
 
 using testing_support::error_of;
 using testing_support::ScratchDir;
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "'" << (haystack) << "' lacks '" << (needle) << "'"
 
 std::vector<double>& col(io::FlightLog& log, const std::string& name) {
   const auto it = std::find(log.columns.begin(), log.columns.end(), name);

@@ -13,6 +13,7 @@
 #include "sim/params.h"
 #include "sim/scenario.h"
 #include "support/error_of.h"
+#include "support/expect_contains.h"
 #include "support/scratch_dir.h"
 
 namespace hongsim {
@@ -21,9 +22,6 @@ namespace {
 using testing_support::error_of;
 using testing_support::ScratchDir;
 using testing_support::slurp;
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "'" << (haystack) << "' lacks '" << (needle) << "'"
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;

@@ -20,6 +20,7 @@
 #include "sim/model.h"
 #include "stand/stand_rig.h"
 #include "support/error_of.h"
+#include "support/expect_contains.h"
 #include "support/scratch_dir.h"
 
 namespace hongsim::gap {
@@ -28,9 +29,6 @@ namespace {
 using testing_support::error_of;
 using testing_support::ScratchDir;
 using testing_support::slurp;
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "'" << (haystack) << "' lacks '" << (needle) << "'"
 
 constexpr double kDeg = M_PI / 180;
 constexpr double kHubAboveLoadCell_m = 0.035;  // test_stand.xml: rotor1_hub pos relative to the site

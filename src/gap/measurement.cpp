@@ -4,10 +4,9 @@
 
 #include <cmath>
 #include <random>
-#include <sstream>
 
 #include "fsw/frames.h"
-#include "io/atomic_file.h"
+#include "gap/record_checks.h"
 
 namespace hongsim::gap {
 namespace {
@@ -90,15 +89,7 @@ io::FlightLog measure(const io::FlightLog& truth, const MeasurementNoise& nz, st
 }
 
 void write_measured_log(const std::filesystem::path& path, const io::FlightLog& log) {
-  std::ostringstream os;
-  os.precision(17);
-  for (std::size_t c = 0; c < log.columns.size(); ++c) os << (c ? "," : "") << log.columns[c];
-  os << "\n";
-  for (std::size_t r = 0; r < log.rows(); ++r) {
-    for (std::size_t c = 0; c < log.columns.size(); ++c) os << (c ? "," : "") << log.data[c][r];
-    os << "\n";
-  }
-  io::write_file_atomically(path, os.str());
+  write_record_csv(path, log, log.columns);
 }
 
 }  // namespace hongsim::gap

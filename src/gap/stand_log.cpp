@@ -6,8 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "gap/record_checks.h"
 #include "gap/replay.h"
-#include "io/atomic_file.h"
 #include "physics/powertrain.h"
 #include "sim/model.h"
 #include "stand/stand_rig.h"
@@ -16,12 +16,6 @@ namespace hongsim::gap {
 namespace {
 
 constexpr double kDeg = M_PI / 180;
-
-[[noreturn]] void fail(const std::filesystem::path& p, const std::string& col, std::size_t row, const std::string& msg) {
-  std::ostringstream os;
-  os << p.string() << ": column '" << col << "', row " << row + 1 << ": " << msg;
-  throw std::runtime_error(os.str());
-}
 
 StandPoint point_of(const StandSegment& s, double gamma0_deg) {
   return {s.throttle, s.amplitude, s.phase_deg, gamma0_deg, s.v_axial_m_s, 0.0};
@@ -119,45 +113,15 @@ io::FlightLog run_stand_protocol(const StandProtocol& p, const EffectOverlay& ex
 }
 
 void write_stand_log(const std::filesystem::path& path, const io::FlightLog& log) {
-  io::require_columns(log, stand_log_columns(), path);
-  std::ostringstream os;
-  os.precision(17);
-  const auto& cols = stand_log_columns();
-  for (std::size_t c = 0; c < cols.size(); ++c) os << (c ? "," : "") << cols[c];
-  os << "\n";
-  std::vector<const std::vector<double>*> data;
-  for (const auto& c : cols) data.push_back(&log.column(c));
-  for (std::size_t r = 0; r < log.rows(); ++r) {
-    for (std::size_t c = 0; c < data.size(); ++c) os << (c ? "," : "") << (*data[c])[r];
-    os << "\n";
-  }
-  io::write_file_atomically(path, os.str());
+  write_record_csv(path, log, stand_log_columns());
 }
 
 io::FlightLog read_stand_log(const std::filesystem::path& path, double protocol_duration_s) {
   io::FlightLog log = io::read_flight_log(path, stand_log_columns());
-  if (log.rows() < 10) throw std::runtime_error(path.string() + ": " + std::to_string(log.rows()) + " rows: too short to compare");
-  for (const auto& name : stand_log_columns()) {
-    const auto& v = log.column(name);
-    for (std::size_t r = 0; r < v.size(); ++r)
-      if (!std::isfinite(v[r])) fail(path, name, r, "not a finite number");
-  }
-  const auto& t = log.column("t");
-  for (std::size_t r = 1; r < t.size(); ++r)
-    if (!(t[r] > t[r - 1]))
-      fail(path, "t", r, "time does not increase (" + std::to_string(t[r - 1]) + " then " + std::to_string(t[r]) + ")");
   // Radians: the encoder angle within [0, 2 pi) (a few LSB of slack), phi within the protocol's
-  // +-360 deg; a value beyond is a column logged in degrees.
-  struct Bound { const char* col; double lo, hi; };
-  for (const Bound& b : {Bound{"rotor_angle", -0.01, 6.3}, Bound{"phi", -6.3, 6.3}}) {
-    const auto& v = log.column(b.col);
-    for (std::size_t r = 0; r < v.size(); ++r)
-      if (v[r] < b.lo || v[r] > b.hi) {
-        std::ostringstream os;
-        os << "value " << v[r] << " is outside [" << b.lo << ", " << b.hi << "]: expected radians (degrees logged?)";
-        fail(path, b.col, r, os.str());
-      }
-  }
+  // +-360 deg.
+  check_record(path, log, stand_log_columns(), {{"rotor_angle", -0.01, 6.3}, {"phi", -6.3, 6.3}});
+  const auto& t = log.column("t");
   const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
   if (t.back() + 2 * dt < protocol_duration_s) {
     std::ostringstream os;

@@ -9,15 +9,38 @@
 #include "sim/scenario.h"
 
 namespace hongsim::gap {
+namespace {
+
+// The hidden truth: the overlay files, then the inline effects, written to DIR/truth/.
+EffectOverlay write_truth_overlay(const std::vector<std::filesystem::path>& files, const EffectOverlay& inline_effects,
+                                  const std::filesystem::path& out_dir, const std::string& command) {
+  EffectOverlay truth;
+  for (const auto& f : files) truth = merge_overlays(truth, read_overlay_file(f));
+  truth = merge_overlays(truth, inline_effects);
+  std::filesystem::create_directories(out_dir / "truth");
+  write_overlay_file(out_dir / "truth" / "overlay.yaml", truth,
+                     "hidden truth of a " + command + " run: the gap workflow never reads this folder");
+  return truth;
+}
+
+// DIR/truth/truth.json: the seed, the experiment (`kind`: scenario | protocol) and the hidden values.
+void write_truth_json(const std::filesystem::path& out_dir, std::uint64_t seed, const char* kind,
+                      const std::filesystem::path& experiment, const std::vector<std::string>& sets, const EffectOverlay& truth) {
+  nlohmann::json t;
+  t["seed"] = seed;
+  t[kind] = experiment.string();
+  t["sets"] = sets;
+  t["effects"] = nlohmann::json::object();
+  for (const auto& [effect, params] : truth)
+    for (const auto& [key, values] : params) t["effects"][effect + "." + key] = values;
+  io::write_json(out_dir / "truth" / "truth.json", t);
+}
+
+}  // namespace
 
 std::filesystem::path synthesize(const SynthOptions& o) {
   const Scenario s = load_scenario(o.scenario, o.sets);
-  EffectOverlay truth;
-  for (const auto& f : o.truth) truth = merge_overlays(truth, read_overlay_file(f));
-  truth = merge_overlays(truth, o.truth_inline);
-  std::filesystem::create_directories(o.out_dir / "truth");
-  write_overlay_file(o.out_dir / "truth" / "overlay.yaml", truth,
-                     "hidden truth of a hongsim synth run: the gap workflow never reads this folder");
+  const EffectOverlay truth = write_truth_overlay(o.truth, o.truth_inline, o.out_dir, "hongsim synth");
 
   Scenario flown = s;
   flown.effects = merge_overlays(s.effects, truth);
@@ -45,25 +68,13 @@ std::filesystem::path synthesize(const SynthOptions& o) {
   side["rows"] = measured.rows();
   io::write_json(o.out_dir / "log.json", side);
 
-  nlohmann::json t;
-  t["seed"] = o.seed;
-  t["scenario"] = s.file.string();
-  t["sets"] = o.sets;
-  t["effects"] = nlohmann::json::object();
-  for (const auto& [effect, params] : truth)
-    for (const auto& [key, values] : params) t["effects"][effect + "." + key] = values;
-  io::write_json(o.out_dir / "truth" / "truth.json", t);
+  write_truth_json(o.out_dir, o.seed, "scenario", s.file, o.sets, truth);
   return log_csv;
 }
 
 std::filesystem::path synthesize_stand(const StandSynthOptions& o) {
   const StandProtocol p = load_stand_protocol(o.protocol, o.sets);
-  EffectOverlay truth;
-  for (const auto& f : o.truth) truth = merge_overlays(truth, read_overlay_file(f));
-  truth = merge_overlays(truth, o.truth_inline);
-  std::filesystem::create_directories(o.out_dir / "truth");
-  write_overlay_file(o.out_dir / "truth" / "overlay.yaml", truth,
-                     "hidden truth of a hongsim synth --stand run: the gap workflow never reads this folder");
+  const EffectOverlay truth = write_truth_overlay(o.truth, o.truth_inline, o.out_dir, "hongsim synth --stand");
 
   const StandNoise nz;
   const io::FlightLog measured = run_stand_protocol(p, truth, o.seed, &nz);
@@ -86,14 +97,7 @@ std::filesystem::path synthesize_stand(const StandSynthOptions& o) {
   side["rows"] = measured.rows();
   io::write_json(o.out_dir / "log.json", side);
 
-  nlohmann::json t;
-  t["seed"] = o.seed;
-  t["protocol"] = p.file.string();
-  t["sets"] = o.sets;
-  t["effects"] = nlohmann::json::object();
-  for (const auto& [effect, params] : truth)
-    for (const auto& [key, values] : params) t["effects"][effect + "." + key] = values;
-  io::write_json(o.out_dir / "truth" / "truth.json", t);
+  write_truth_json(o.out_dir, o.seed, "protocol", p.file, o.sets, truth);
   return log_csv;
 }
 
