@@ -7,6 +7,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "gap/equation_error.h"
 #include "gap/gap_eval.h"
 #include "gap/gap_workflow.h"
 #include "gap/synth.h"
@@ -70,6 +71,13 @@ TEST(GapWorkflow, FlagshipTakeoffNamesTheElevonGroundEffectAndShrinksTheHeldOutG
     }
   }
   EXPECT_TRUE(pitch_localised) << r.json["localisation"].dump();
+  // Both comparisons are judged: every equation-error channel has a floor (a NaN contact window
+  // in the record once switched all of them off without a word).
+  for (const auto& c : equation_error_channels()) {
+    bool judged = false;
+    for (const auto& j : r.json["channels"]) judged = judged || j["name"] == c.name;
+    EXPECT_TRUE(judged) << c.name;
+  }
   EXPECT_TRUE(std::filesystem::exists(dir / "gap" / "overlay.yaml"));
   EXPECT_TRUE(std::filesystem::exists(dir / "gap" / "report.md"));
 }

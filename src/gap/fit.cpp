@@ -5,6 +5,9 @@
 #include <Eigen/Dense>
 
 #include <atomic>
+#include <deque>
+#include <memory>
+#include <stdexcept>
 #include <mutex>
 
 #include "stand/parallel_jobs.h"
@@ -12,36 +15,49 @@
 namespace hongsim::gap {
 namespace {
 
+// One evaluated point of the fit: its residual and, once run, its forward-difference Jacobian.
+struct Point {
+  std::vector<double> theta;
+  Eigen::VectorXd r;
+  Eigen::MatrixXd J;
+};
+
+// Replays are the cost, so each Evaluate runs its points in parallel and remembers them. A
+// residual-only evaluation (Ceres's trial step) also runs the k perturbed points when that is
+// free in wall time: if Ceres accepts the step it asks for the Jacobian at the same point next,
+// and the answer is already there. Evaluations depend only on theta, so the cache never changes
+// the solver's path.
 class ReplayCost final : public ceres::CostFunction {
  public:
-  ReplayCost(const FitProblem& p, int n_residuals, std::atomic<int>& evaluations)
-      : p_(p), evaluations_(evaluations) {
-    set_num_residuals(n_residuals);
+  ReplayCost(const FitProblem& p, std::atomic<int>& evaluations) : p_(p), evaluations_(evaluations) {
     mutable_parameter_block_sizes()->push_back(static_cast<int>(p.start.size()));
+    const int k = static_cast<int>(p.start.size()), t = std::max(1, p.threads);
+    auto rounds = [t](int points) { return (points + t - 1) / t; };
+    speculate_ = rounds(k + 1) < 1 + rounds(k);
   }
 
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    const int k = static_cast<int>(p_.start.size());
-    const std::vector<double> theta(parameters[0], parameters[0] + k);
-    const bool want_jacobian = jacobians && jacobians[0];
-    // The solver's last Jacobian is usually at its final point, where the covariance asks again.
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (theta == last_theta_ && last_jacobian_.rows() == num_residuals()) {
-        Eigen::Map<Eigen::VectorXd>(residuals, num_residuals()) = last_r_;
-        if (want_jacobian)
-          Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(jacobians[0], num_residuals(), k) =
-              last_jacobian_;
-        return true;
-      }
-    }
-    // Point 0 is theta itself; points 1..k perturb one component each (inwards at a bound).
-    const int n_points = want_jacobian ? k + 1 : 1;
-    std::vector<Eigen::VectorXd> r(n_points);
+  // Runs (or recalls) theta's residual and, if asked or free, its forward-difference Jacobian.
+  // Returns nullptr if a replay failed.
+  const Point* point(const std::vector<double>& theta, bool want_jacobian) const {
+    const int k = static_cast<int>(theta.size());
+    std::lock_guard<std::mutex> lock(mutex_);
+    Point* cached = nullptr;
+    for (auto& c : cache_)
+      if (c.theta == theta) cached = &c;
+    if (cached && (cached->J.cols() == k || !want_jacobian)) return cached;
+    const bool with_jacobian = want_jacobian || speculate_;
+    // Point 0 is theta itself (unless known); points 1..k perturb one component each (inwards
+    // at a bound).
+    const bool need_center = cached == nullptr;
+    std::vector<int> todo;
+    if (need_center) todo.push_back(0);
+    if (with_jacobian)
+      for (int c = 1; c <= k; ++c) todo.push_back(c);
+    std::vector<Eigen::VectorXd> r(k + 1);
     std::vector<double> h(k, 0.0);
-    std::atomic<bool> failed{false};
     try {
-      run_parallel(n_points, p_.threads, [&](int i) {
+      run_parallel(static_cast<int>(todo.size()), p_.threads, [&](int j) {
+        const int i = todo[j];
         std::vector<double> t = theta;
         if (i > 0) {
           const int c = i - 1;
@@ -51,31 +67,46 @@ class ReplayCost final : public ceres::CostFunction {
         r[i] = p_.residual(t);
         ++evaluations_;
       });
-    } catch (const std::exception&) {
-      failed = true;
+    } catch (const std::exception& e) {
+      error_ = e.what();
+      return nullptr;
     }
-    if (failed) return false;
-    Eigen::Map<Eigen::VectorXd>(residuals, num_residuals()) = r[0];
-    if (want_jacobian) {
-      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(jacobians[0], num_residuals(), k);
-      for (int c = 0; c < k; ++c) J.col(c) = (r[c + 1] - r[0]) / h[c];
-      std::lock_guard<std::mutex> lock(mutex_);
-      last_jacobian_ = J;
-      last_theta_ = theta;
-      last_r_ = r[0];
+    if (!cached) {
+      if (cache_.size() >= 4) cache_.erase(cache_.begin());
+      cache_.push_back({theta, r[0], Eigen::MatrixXd()});
+      cached = &cache_.back();
     }
+    if (with_jacobian) {
+      cached->J.resize(cached->r.size(), k);
+      for (int c = 0; c < k; ++c) cached->J.col(c) = (r[c + 1] - cached->r) / h[c];
+      last_jacobian_ = cached->J;
+    }
+    return cached;
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const int k = static_cast<int>(p_.start.size());
+    const bool want_jacobian = jacobians && jacobians[0];
+    const Point* pt = point(std::vector<double>(parameters[0], parameters[0] + k), want_jacobian);
+    if (!pt) return false;
+    Eigen::Map<Eigen::VectorXd>(residuals, num_residuals()) = pt->r;
+    if (want_jacobian)
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(jacobians[0], num_residuals(), k) = pt->J;
     return true;
   }
 
+  void set_residual_size(int n) { set_num_residuals(n); }
+  const std::string& error() const { return error_; }
   Eigen::MatrixXd last_jacobian() const { std::lock_guard<std::mutex> lock(mutex_); return last_jacobian_; }
 
  private:
   const FitProblem& p_;
   std::atomic<int>& evaluations_;
+  bool speculate_ = false;
   mutable std::mutex mutex_;
+  mutable std::deque<Point> cache_;  // the last few points (a deque: references stay valid); J empty where not run
+  mutable std::string error_;
   mutable Eigen::MatrixXd last_jacobian_;
-  mutable std::vector<double> last_theta_;
-  mutable Eigen::VectorXd last_r_;
 };
 
 }  // namespace
@@ -84,12 +115,17 @@ FitResult fit_parameters(const FitProblem& p) {
   const int k = static_cast<int>(p.start.size());
   FitResult out;
   std::atomic<int> evaluations{0};
-  const Eigen::VectorXd r0 = p.residual(p.start);
-  ++evaluations;
+  auto owned_cost = std::make_unique<ReplayCost>(p, evaluations);
+  // The start with its Jacobian, Ceres's first request, run before the problem exists: its size
+  // is the residual's.
+  const Point* start = owned_cost->point(p.start, true);
+  if (!start) throw std::runtime_error(owned_cost->error());
+  const Eigen::VectorXd r0 = start->r;
+  owned_cost->set_residual_size(static_cast<int>(r0.size()));
   out.cost_start = 0.5 * r0.squaredNorm();
   std::vector<double> theta = p.start;
   ceres::Problem problem;
-  auto* cost = new ReplayCost(p, static_cast<int>(r0.size()), evaluations);  // owned by the problem
+  ReplayCost* cost = owned_cost.release();  // owned by the problem
   problem.AddResidualBlock(cost, nullptr, theta.data());
   for (int c = 0; c < k; ++c) {
     problem.SetParameterLowerBound(theta.data(), c, p.lo[c]);

@@ -114,6 +114,12 @@ nlohmann::json score_case(const EvalCase& c, const nlohmann::json& g, const Effe
   for (const auto& n : g["named_effects"]) s["named"].push_back(n["name"]);
   s["shrink"] = g["shrink"];
   s["wall_s"] = g["wall_s"];
+  s["replays"] = g["replays"];
+  // What the verdict rules read, kept so a rule can be re-derived from finished cases.
+  const auto& st = g["statistics"];
+  s["statistics"] = {{"ms_over_floor_before", st["ms_over_floor_before"]}, {"p_before", st["p_before"]},
+                     {"ms_over_floor_after_fit", st["ms_over_floor_after_fit"]}, {"p_after_fit", st["p_after_fit"]},
+                     {"remaining_share_of_excess", st["remaining_share_of_excess"]}};
   auto named = [&](const std::string& name) {
     for (const auto& n : g["named_effects"])
       if (n["name"] == name) return true;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <numeric>
 #include <sstream>
 #include <utility>
@@ -31,6 +32,7 @@ namespace {
 constexpr int kNullRecords = 3;      // records the nominal model makes for the noise floor
 constexpr double kBlock_s = 1.0;     // bootstrap block and localisation window length
 constexpr int kMaxRefusals = 3;      // entries the fit may refuse before naming stops
+constexpr int kStepIterations = 4;  // Ceres iterations of a stepwise step's fit
 constexpr int kScanPoints = 5;       // a scalar entry's range is probed at 6 points (ends included)
 
 // One fitted component of a library entry.
@@ -259,7 +261,9 @@ GapResult run_gap(const GapOptions& o) {
     for (const auto& d : null_diffs) { ms += mean_square(d.col(c)); ne += effective_samples(d.col(c)); }
     ms /= null_diffs.size();
     ne /= null_diffs.size();
-    const double level = std::sqrt(mean_square(y_meas.col(c)));
+    // The record's own level, over the rows it has (equation error leaves contact windows and
+    // the log's ends NaN; a NaN level silently switched those channels off until session 9).
+    const double level = std::sqrt(mean_square(y_meas.col(c).unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; })));
     st[c].scale = std::sqrt(ms);
     st[c].n_eff = ne;
     // A channel the model reproduces exactly (a signal without noise) or that is identically
@@ -385,12 +389,77 @@ GapResult run_gap(const GapOptions& o) {
   // the loop, and the next step is taken on what that fit leaves.
   std::atomic<int> fit_calls{0};
   int fit_replays = 0;
-  auto evaluate = [&](const std::vector<int>& use_k, const std::vector<double>& theta, Experiment::ModelRun* run_out) {
+  // The lowest-cost replay of the current fit, kept so the fitted model's run is not flown again.
+  struct BestRun {
+    std::mutex mutex;
+    double cost = 1e300;
+    std::vector<double> theta;
+    Eigen::VectorXd r;
+    Experiment::ModelRun run;
+  } best_run;
+  auto replay_at = [&](const std::vector<int>& use_k, const std::vector<double>& theta, Experiment::ModelRun& run) {
     const int id = fit_calls++;
-    Experiment::ModelRun run = ex.run_model(overlay_for(comps, use_k, theta), o.model_seed, work / ("fit" + std::to_string(id)));
-    Eigen::VectorXd r = stack(rows_where(experiment_residual(ch, y_meas, ex.model_channels(run, measured, grid)), train), st);
-    if (run_out) *run_out = std::move(run);
+    run = ex.run_model(overlay_for(comps, use_k, theta), o.model_seed, work / ("fit" + std::to_string(id)));
+    return Eigen::VectorXd(stack(rows_where(experiment_residual(ch, y_meas, ex.model_channels(run, measured, grid)), train), st));
+  };
+  auto evaluate = [&](const std::vector<int>& use_k, const std::vector<double>& theta) {
+    Experiment::ModelRun run;
+    Eigen::VectorXd r = replay_at(use_k, theta, run);
+    std::lock_guard<std::mutex> lock(best_run.mutex);
+    if (r.squaredNorm() < best_run.cost) {
+      best_run.cost = r.squaredNorm();
+      best_run.theta = theta;
+      best_run.r = r;
+      best_run.run = std::move(run);
+    }
     return r;
+  };
+  // Fits the components `free` (indices into `use_k`) from `start`, the others held at `theta`;
+  // returns the fit over all of use_k (sigma 0 for held ones), its residual and its run.
+  struct Fitted {
+    FitResult fit;
+    Eigen::VectorXd r;
+    Experiment::ModelRun run;
+  };
+  auto fit_some = [&](const std::vector<int>& use_k, std::vector<double> theta, const std::vector<int>& free,
+                      const std::vector<double>& start, int max_iterations) {
+    FitProblem fp;
+    for (std::size_t j = 0; j < free.size(); ++j) {
+      const Component& c = comps[use_k[free[j]]];
+      fp.start.push_back(std::clamp(start[j], c.lo, c.hi));
+      fp.lo.push_back(c.lo);
+      fp.hi.push_back(c.hi);
+      fp.step.push_back(0.02 * (c.hi - c.lo));
+    }
+    auto full = [theta, free](const std::vector<double>& x) {
+      std::vector<double> t = theta;
+      for (std::size_t j = 0; j < free.size(); ++j) t[free[j]] = x[j];
+      return t;
+    };
+    fp.residual = [&, use_k, full](const std::vector<double>& x) { return evaluate(use_k, full(x)); };
+    fp.kappa = kappa;
+    fp.floor_ss = floor_ss;
+    fp.threads = o.threads;
+    fp.max_iterations = max_iterations;
+    {
+      std::lock_guard<std::mutex> lock(best_run.mutex);
+      best_run.cost = 1e300;
+    }
+    Fitted out;
+    const FitResult f = fit_parameters(fp);
+    fit_replays += f.evaluations;
+    out.fit = f;
+    out.fit.theta = full(f.theta);
+    out.fit.sigma.assign(use_k.size(), 0.0);
+    for (std::size_t j = 0; j < free.size(); ++j) out.fit.sigma[free[j]] = f.sigma[j];
+    if (best_run.theta == out.fit.theta) {
+      out.r = best_run.r;
+      out.run = std::move(best_run.run);
+    } else {  // the solver ended elsewhere than its best replay (a bound, a failed step)
+      out.r = replay_at(use_k, out.fit.theta, out.run);
+      ++fit_replays;
+    }
+    return out;
   };
   GapResult result;
   std::vector<SelectionStep> steps_taken;
@@ -411,15 +480,13 @@ GapResult run_gap(const GapOptions& o) {
     auto chosen_next = chosen;
     chosen_next.push_back(step.entry);
     const Eigen::VectorXd lin = linear_estimate(sp, chosen_next);
-    FitProblem fp;
-    std::vector<int> use_next;
-    for (int e : chosen_next)
-      for (int k : sp.groups[e]) use_next.push_back(k);
-    for (int k : use_next) {
+    // Each step fits only the new entry, the named ones held where their fits left them: a
+    // refusal costs one small fit, not a joint one. The joint fit comes once, at the end.
+    std::vector<int> use_next = use, free;
+    std::vector<double> theta_next = theta_fit, start;
+    for (int k : sp.groups[step.entry]) {
       const Component& c = comps[k];
-      const auto old = std::find(use.begin(), use.end(), k);
-      const double now = old == use.end() ? c.baseline : theta_fit[old - use.begin()];
-      double start = now + lin[k];
+      double s = c.baseline + lin[k];
       // A scanned entry new to the model: the scan has seen the cost, the secant only guesses
       // it. Where the best scan point explains the residual better than the nominal model, a
       // secant more than one scan spacing from it is not trusted and the fit starts at that
@@ -427,35 +494,30 @@ GapResult run_gap(const GapOptions& o) {
       // 0 / 0.5 / 1.0 / 1.5 ms) for a secant to start the fit in another basin, while near the
       // best point the secant beats the grid.
       const int best = chosen_probe[k];
-      if (old == use.end() && scanned[k] && best >= 0 && probe_cost[best] < ms0) {
+      if (scanned[k] && best >= 0 && probe_cost[best] < ms0) {
         const double spacing = (c.hi - c.lo) / kScanPoints;
-        if (std::fabs(start - probes[best].value) > spacing) start = probes[best].value;
+        if (std::fabs(s - probes[best].value) > spacing) s = probes[best].value;
       }
-      fp.start.push_back(std::clamp(start, c.lo, c.hi));
-      fp.lo.push_back(c.lo);
-      fp.hi.push_back(c.hi);
-      fp.step.push_back(0.02 * (c.hi - c.lo));
+      free.push_back(static_cast<int>(use_next.size()));
+      use_next.push_back(k);
+      theta_next.push_back(c.baseline);
+      start.push_back(s);
     }
-    fp.residual = [&, use_next](const std::vector<double>& theta) { return evaluate(use_next, theta, nullptr); };
-    fp.kappa = kappa;
-    fp.floor_ss = floor_ss;
-    fp.threads = o.threads;
-    fp.max_iterations = o.max_iterations;
     if (!o.quiet)
       std::fprintf(stderr, "hongsim gap: step %zu tries %s; fitting %zu parameter(s) with the simulator in the loop\n",
-                   chosen_next.size(), lib.entries[step.entry].name.c_str(), use_next.size());
-    const FitResult trial = fit_parameters(fp);
-    fit_replays += trial.evaluations;
-    Experiment::ModelRun trial_run;
-    const Eigen::VectorXd r_trial = evaluate(use_next, trial.theta, &trial_run);
-    ++fit_replays;
+                   chosen_next.size(), lib.entries[step.entry].name.c_str(), free.size());
+    // A step's fit decides naming: a few iterations tell an entry that explains the residual
+    // from one that does not (a refused 3-component fit used to cost up to 40 replays); the
+    // joint fit below finishes the job.
+    Fitted trial = fit_some(use_next, theta_next, free, start, std::min(o.max_iterations, kStepIterations));
     // The linear step only predicts; the simulator decides. An entry whose bounded, nonlinear
     // fit does not remove min_share of the first residual's excess is refused and not tried again.
-    const double removed = (r_now.squaredNorm() - r_trial.squaredNorm()) / std::max(sp.reference_excess, 1e-300);
+    const double removed = (r_now.squaredNorm() - trial.r.squaredNorm()) / std::max(sp.reference_excess, 1e-300);
     if (!o.quiet) {
       std::fprintf(stderr, "hongsim gap: %s's fit removes %.1f %% of the excess (", lib.entries[step.entry].name.c_str(), 100 * removed);
-      for (std::size_t j = 0; j < use_next.size(); ++j)
-        std::fprintf(stderr, "%s%s %.4g -> %.4g", j ? ", " : "", comps[use_next[j]].label().c_str(), fp.start[j], trial.theta[j]);
+      for (std::size_t j = 0; j < free.size(); ++j)
+        std::fprintf(stderr, "%s%s %.4g -> %.4g", j ? ", " : "", comps[use_next[free[j]]].label().c_str(),
+                     std::clamp(start[j], comps[use_next[free[j]]].lo, comps[use_next[free[j]]].hi), trial.fit.theta[free[j]]);
       std::fprintf(stderr, ")\n");
     }
     if (removed < o.selection.min_share) {
@@ -468,10 +530,24 @@ GapResult run_gap(const GapOptions& o) {
     steps_taken.push_back(step);
     chosen = chosen_next;
     use = use_next;
-    fit = trial;
-    theta_fit = trial.theta;
-    r_now = r_trial;
-    fitted_run = std::move(trial_run);
+    fit = trial.fit;
+    theta_fit = trial.fit.theta;
+    r_now = trial.r;
+    fitted_run = std::move(trial.run);
+  }
+  // The joint fit of everything named, to convergence (one entry whose step fit converged: that
+  // fit was the joint one).
+  if (chosen.size() > 1 || (!chosen.empty() && !fit.converged)) {
+    std::vector<int> all(use.size());
+    std::iota(all.begin(), all.end(), 0);
+    if (!o.quiet) std::fprintf(stderr, "hongsim gap: fitting the %zu named entr%s to convergence\n", chosen.size(), chosen.size() > 1 ? "ies together" : "y");
+    Fitted joint = fit_some(use, theta_fit, all, theta_fit, o.max_iterations);
+    if (joint.r.squaredNorm() <= r_now.squaredNorm()) {
+      fit = joint.fit;
+      theta_fit = joint.fit.theta;
+      r_now = joint.r;
+      fitted_run = std::move(joint.run);
+    }
   }
   sp.groups = all_groups;
   // Confidence: how often the bootstrap keeps each decision of the final model.
@@ -634,6 +710,7 @@ GapResult run_gap(const GapOptions& o) {
   j["statistics"] = {{"alpha", alpha}, {"rows", n_rows}, {"effective_samples", n_eff_stack},
                      {"effective_channels", m_eff}, {"channels", active.size()}, {"ms_over_floor_before", ms0}, {"p_before", p_overall0},
                      {"ms_over_floor_after_fit", ms1}, {"p_after_fit", p_overall1},
+                     {"remaining_share_of_excess", excess0 > 0 ? excess1 / excess0 : 0.0},
                      {"selection", "forward stepwise, partial F and BIC in effective samples; moving-block bootstrap"},
                      {"bootstrap", o.selection.bootstrap}, {"block_s", kBlock_s}};
   nlohmann::json steps = nlohmann::json::array();

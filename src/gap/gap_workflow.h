@@ -42,7 +42,10 @@ struct GapOptions {
   double grid_rate_hz = 50;         // comparison grid
   double holdout_fraction = 0.3;    // without --holdout
   SelectionOptions selection;
-  double unexplained_fraction = 0.25;  // remaining excess over the floor that makes a fit "unexplained"
+  // A significant remainder of more than this share of the first excess makes a fit
+  // "unexplained": the share an entry must remove to be named (selection.min_share), so a
+  // remainder that would have been named, had an entry explained it, is not waved through.
+  double unexplained_fraction = 0.05;
   int max_iterations = 8;
   bool quiet = false, plots = true;
 };
