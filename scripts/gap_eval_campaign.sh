@@ -4,7 +4,8 @@
 # (docs/gap_eval/cases/<id>/score.json, a few kB each) and every run starts from them. The bulky
 # per-case data (measured logs, replays, reports) stays in the work directory.
 #   scripts/gap_eval_campaign.sh [gap-eval options...]    e.g. --only stand --seeds 5
-# Results: docs/gap_eval/gap_eval.json and gap_eval.md (all cases finished so far).
+# Results: docs/gap_eval/gap_eval.json and gap_eval.md: every finished case of the full plan,
+# and how many are still to run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 archive=docs/gap_eval
@@ -16,14 +17,29 @@ for f in "$archive"/cases/*/score.json; do
   id=$(basename "$(dirname "$f")")
   [ -e "$work/cases/$id/score.json" ] || { mkdir -p "$work/cases/$id"; cp "$f" "$work/cases/$id/score.json"; }
 done
+# Archive every finished case (failed ones too: their score.json carries the error and is
+# retried), every 30 s while gap-eval runs, so a killed campaign keeps what it finished.
+archive_scores() {
+  for f in "$work"/cases/*/score.json; do
+    [ -e "$f" ] || continue
+    id=$(basename "$(dirname "$f")")
+    cmp -s "$f" "$archive/cases/$id/score.json" 2>/dev/null && continue
+    mkdir -p "$archive/cases/$id"
+    cp "$f" "$archive/cases/$id/score.json.tmp" && mv "$archive/cases/$id/score.json.tmp" "$archive/cases/$id/score.json"
+  done
+}
+build/hongsim gap-eval --out "$work" "$@" &
+pid=$!
+trap 'kill $pid 2>/dev/null; archive_scores' INT TERM
+while kill -0 $pid 2>/dev/null; do sleep 30; archive_scores; done
 status=0
-build/hongsim gap-eval --out "$work" "$@" || status=$?
-# Archive every finished case (failed ones too: their score.json carries the error and is retried).
-for f in "$work"/cases/*/score.json; do
-  [ -e "$f" ] || continue
-  id=$(basename "$(dirname "$f")")
-  mkdir -p "$archive/cases/$id"
-  cp "$f" "$archive/cases/$id/score.json"
-done
-for f in gap_eval.json gap_eval.md; do [ -e "$work/$f" ] && cp "$work/$f" "$archive/$f"; done
+wait $pid || status=$?
+archive_scores
+# The campaign's table: every case of the full plan (GAP_EVAL_PLAN_SEEDS seeds, default 5),
+# scored where finished, counted where not.
+summary="$work/summary"
+mkdir -p "$summary"
+rm -rf "$summary/cases" && ln -s "$(cd "$work" && pwd)/cases" "$summary/cases"
+build/hongsim gap-eval --out "$summary" --seeds "${GAP_EVAL_PLAN_SEEDS:-5}" --summary-only --quiet > /dev/null
+for f in gap_eval.json gap_eval.md; do cp "$summary/$f" "$archive/$f"; done
 exit $status

@@ -13,7 +13,7 @@ void add_gap_eval_command(CLI::App& app) {
     std::string out = "out/gap_eval", only = "all";
     std::vector<std::string> entries, library, sets;
     int seeds = 5, nulls = -1, threads = 2, bootstrap = 100;
-    bool no_pairs = false, no_ool = false, quiet = false;
+    bool no_pairs = false, no_ool = false, quiet = false, summary_only = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--out", a->out, "output directory")->capture_default_str();
@@ -29,6 +29,7 @@ void add_gap_eval_command(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "parallel replays inside each gap run")->capture_default_str()->check(CLI::Range(1, 64));
   cmd->add_option("--bootstrap", a->bootstrap, "bootstrap resamples per gap run")->capture_default_str()->check(CLI::Range(0, 100000));
   cmd->add_flag("--quiet", a->quiet, "no progress output");
+  cmd->add_flag("--summary-only", a->summary_only, "score the cases finished in --out so far; run none (a campaign's table)");
   cmd->callback([a] {
     gap::GapEvalOptions o;
     o.out_dir = a->out;
@@ -43,6 +44,7 @@ void add_gap_eval_command(CLI::App& app) {
     o.threads = a->threads;
     o.bootstrap = a->bootstrap;
     o.quiet = a->quiet;
+    o.summary_only = a->summary_only;
     const auto j = gap::run_gap_eval(o);
     std::printf("gap-eval: %s\n  -> %s/gap_eval.json, gap_eval.md\n", j["requirements"].dump().c_str(), a->out.c_str());
   });

@@ -235,6 +235,7 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
     cases = kept;
   }
   nlohmann::json scores = nlohmann::json::array();
+  int pending = 0;  // cases not finished (summary_only)
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const EvalCase& c = cases[i];
     const auto dir = o.out_dir / "cases" / c.id;
@@ -245,6 +246,10 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
         scores.push_back(done);
         continue;
       }
+    }
+    if (o.summary_only) {
+      ++pending;
+      continue;
     }
     if (!o.quiet) std::fprintf(stderr, "hongsim gap-eval: case %zu/%zu %s\n", i + 1, cases.size(), c.id.c_str());
     nlohmann::json s;
@@ -356,11 +361,14 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
   j["pairs"] = {{"cases", pair_n}, {"both_named_rate", pair_n ? double(pair_ok) / pair_n : NAN}};
   j["out_of_library"] = {{"cases", ool_n}, {"unexplained_rate", ool_n ? double(ool_ok) / ool_n : NAN}};
   j["errors"] = errors;
-  j["requirements"] = {{"entries_named_first_90_and_parameter_90", all_entries_ok},
-                       {"median_shrink_50", median(shrinks) >= 0.5},
-                       {"null_none_95", null_n == 0 || double(null_ok) / null_n >= 0.95},
-                       {"pairs_80", pair_n == 0 || double(pair_ok) / pair_n >= 0.8},
-                       {"out_of_library_80", ool_n == 0 || double(ool_ok) / ool_n >= 0.8}};
+  // null where no case of the kind was scored: not measured is not met.
+  auto met = [](int n, bool ok) { return n == 0 ? nlohmann::json() : nlohmann::json(ok); };
+  j["requirements"] = {{"entries_named_first_90_and_parameter_90", met(static_cast<int>(per_entry.size()), all_entries_ok)},
+                       {"median_shrink_50", met(static_cast<int>(shrinks.size()), median(shrinks) >= 0.5)},
+                       {"null_none_95", met(null_n, null_n && double(null_ok) / null_n >= 0.95)},
+                       {"pairs_80", met(pair_n, pair_n && double(pair_ok) / pair_n >= 0.8)},
+                       {"out_of_library_80", met(ool_n, ool_n && double(ool_ok) / ool_n >= 0.8)}};
+  j["pending"] = pending;
   j["cases"] = scores;
   j["options"] = {{"seeds", o.seeds}, {"sets", o.sets}, {"bootstrap", o.bootstrap}};
   io::write_json(o.out_dir / "gap_eval.json", j);
@@ -369,13 +377,16 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
   md << "| entry | cases | named first | parameter within 20 % or 95 % CI | median rel. error | median held-out shrink |\n"
         "|---|---|---|---|---|---|\n";
   auto pct = [](double v) { char b[32]; std::snprintf(b, sizeof b, "%.0f %%", 100 * v); return std::string(std::isfinite(v) ? b : "-"); };
+  auto small_pct = [](double v) { char b[32]; std::snprintf(b, sizeof b, "%.2g %%", 100 * v); return std::string(std::isfinite(v) ? b : "-"); };
   for (const auto& [name, e] : per_entry.items())
     md << "| " << name << " | " << e["cases"].get<int>() << " | " << pct(e["named_first_rate"].get<double>()) << " | "
        << pct(e["parameter_ok_rate"].get<double>()) << " | "
-       << (e["median_relative_error"].is_number() ? pct(e["median_relative_error"].get<double>()) : "-") << " | "
+       << (e["median_relative_error"].is_number() ? small_pct(e["median_relative_error"].get<double>()) : "-") << " | "
        << pct(e["median_shrink"].get<double>()) << " |\n";
   md << "\nnull: " << null_ok << "/" << null_n << " 'no missing effect found'; pairs: " << pair_ok << "/" << pair_n
-     << " both named; out of library: " << ool_ok << "/" << ool_n << " 'unexplained'; errors: " << errors << "\n";
+     << " both named; out of library: " << ool_ok << "/" << ool_n << " 'unexplained'; errors: " << errors;
+  if (pending) md << "; not run yet: " << pending << " case(s)";
+  md << "\n";
   io::write_file_atomically(o.out_dir / "gap_eval.md", md.str());
   return j;
 }

@@ -27,6 +27,7 @@ struct GapEvalOptions {
   int threads = 2;
   int bootstrap = 100;
   bool quiet = false;
+  bool summary_only = false;         // score the finished cases only; run nothing (campaigns)
 };
 
 // Writes DIR/gap_eval.json and DIR/gap_eval.md; returns the JSON.

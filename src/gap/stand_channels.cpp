@@ -40,7 +40,7 @@ std::size_t row_at(const std::vector<double>& t, double x) {
 struct Window { double from, to; };
 
 // Exactly two revolutions centred on each grid time, their length from the logged rotor speed
-// there: a mean over whole periods cancels the 1/rev and 2/rev content (a few tenths of a newton
+// around it: a mean over whole periods cancels the 1/rev and 2/rev content (a few tenths of a newton
 // of rotating in-plane force from the lead-lag motion alone) whatever its phase. The length
 // follows the speed smoothly, so a model's channels are smooth functions of its parameters (a
 // window cut at the encoder's wraps jumped by a revolution when a parameter moved the rotor's
@@ -48,6 +48,7 @@ struct Window { double from, to; };
 std::vector<Window> windows(const io::FlightLog& log, const std::vector<double>& grid) {
   const auto& t = log.column("t");
   const auto& speed = log.column("rotor_speed");
+  const Integral speed_integral(t, speed);
   std::vector<Window> w(grid.size());
   std::size_t j = 0;
   for (std::size_t r = 0; r < grid.size(); ++r) {
@@ -56,6 +57,9 @@ std::vector<Window> windows(const io::FlightLog& log, const std::vector<double>&
     double omega = std::fabs(speed[j]);
     if (j + 1 < t.size() && t[j + 1] > t[j])
       omega += (std::fabs(speed[j + 1]) - omega) * std::clamp((g - t[j]) / (t[j + 1] - t[j]), 0.0, 1.0);
+    // The speed over those two revolutions, not one reading: the estimate's jitter
+    // (StandNoise::speed_sigma_rad_s) would jitter the length and leak the 1/rev ripple.
+    if (omega > 0 && 2 * M_PI / omega < kFallbackHalfWindow_s) omega = std::fabs(speed_integral.mean(g - 2 * M_PI / omega, g + 2 * M_PI / omega));
     const double half = omega > 0 ? 2 * M_PI / omega : 1e300;  // two revolutions in all
     w[r] = half < kFallbackHalfWindow_s ? Window{g - half, g + half} : Window{g - kFallbackHalfWindow_s, g + kFallbackHalfWindow_s};
   }

@@ -63,7 +63,6 @@ io::FlightLog run_stand_protocol(const StandProtocol& p, const EffectOverlay& ex
   log.data.assign(log.columns.size(), std::vector<double>(samples));
   auto& col = log.data;
 
-  std::vector<double> encoder_speed(samples);  // the measured record's rotor speed
   rig.begin(point_of(p.segments.front(), p.gamma0_deg));
   long step = 0;
   for (long k = 0; k < samples; ++k) {
@@ -83,8 +82,10 @@ io::FlightLog run_stand_protocol(const StandProtocol& p, const EffectOverlay& ex
     col[c++][k] = seg->phase_deg * kDeg;
     const double angle = std::fmod(rig.rotor_angle_rad(), 2 * M_PI);
     col[c++][k] = angle < 0 ? angle + 2 * M_PI : angle;
-    col[c++][k] = rig.rotor_speed_rad_s();
-    encoder_speed[k] = rig.estimated_speed_rad_s();
+    // The stand logs the firmware's speed estimate, noise-free model or not: the channels'
+    // two-revolution windows take their length from it, and windows from the true speed
+    // leaked the 1/rev current ripple differently (a 0.15 A floor where the ADC gives 0.01).
+    col[c++][k] = rig.estimated_speed_rad_s();
     for (int i = 0; i < 3; ++i) col[c++][k] = force[i] / steps_per_sample;
     for (int i = 0; i < 3; ++i) col[c++][k] = torque[i] / steps_per_sample;
     col[c++][k] = power.battery_voltage(d);
@@ -106,9 +107,9 @@ io::FlightLog run_stand_protocol(const StandProtocol& p, const EffectOverlay& ex
   for (const char* t : {"torque_x", "torque_y", "torque_z"}) add(t, noise->torque_sigma_n_m);
   add("battery_v", noise->battery_v_sigma);
   add("battery_a", noise->battery_a_sigma);
+  add("rotor_speed", noise->speed_sigma_rad_s);
   const double lsb = 2 * M_PI / std::ldexp(1.0, noise->encoder_bits);
   for (double& x : column("rotor_angle")) x = std::floor(x / lsb) * lsb;
-  column("rotor_speed") = encoder_speed;
   return log;
 }
 

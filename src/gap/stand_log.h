@@ -38,6 +38,11 @@ struct StandNoise {
   double force_sigma_n = 0.02;
   double torque_sigma_n_m = 2.5e-4;
   int encoder_bits = 12;           // AS5600
+  // The firmware's speed estimate: angle differences at the encoder's 910 Hz with a 12-bit LSB
+  // (1.53 mrad, uniform quantisation error LSB/sqrt(12) per reading, two readings per
+  // difference): 1.53e-3 * sqrt(2/12) * 910 = 0.57 rad/s per sample; 0.6 taken. The rig's own
+  // estimator sees a noise-free angle, so this jitter is added to the logged speed.
+  double speed_sigma_rad_s = 0.6;
   double battery_v_sigma = 0.01;   // power module ADC, as the flight's (gap/measurement.h)
   double battery_a_sigma = 0.05;   // A
 };
