@@ -291,6 +291,37 @@ TEST_F(GapStandLogReader, RejectsBadLogsNamingColumnAndRow) {
 // ---------------------------------------------------------------------------------------------
 // 5. Sensitivity: an encoder delay rotates the moment by omega tau; an ESC lag delays the speed.
 
+// A real stand's log starts at an arbitrary rotor angle. A model started at a record's first
+// logged angle: a record in phase gets no dwell (not a revolution from the LSB's floor) and is
+// matched to its noise; a record that started 1 rad later is matched to within half a physics
+// step; a model started half a revolution off is not matched at all.
+TEST(GapStandLog, ModelStartedAtTheRecordsRotorAngleMatchesIt) {
+  const StandProtocol p = load_stand_protocol(std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios" / "stand" / "ident_stand.yaml");
+  const StandNoise nz;
+  const io::FlightLog ideal = run_stand_protocol(p, {}, 5, nullptr);
+  const double natural = ideal.column("rotor_angle").front();
+  const io::FlightLog record = run_stand_protocol(p, {}, 5, &nz);
+  const io::FlightLog late = run_stand_protocol(p, {}, 6, &nz, std::fmod(natural + 1.0, 2 * M_PI));
+  auto torque_x_rms = [&](const io::FlightLog& rec, const io::FlightLog& model) {
+    const std::vector<double> grid = stand_grid(rec, 50);
+    const int tx = stand_channel_index("torque_x");
+    return std::sqrt((stand_channel_matrix(rec, grid).col(tx) - stand_channel_matrix(model, grid).col(tx)).array().square().mean());
+  };
+  const io::FlightLog in_phase = run_stand_protocol(p, {}, 99, nullptr, record.column("rotor_angle").front());
+  EXPECT_EQ(in_phase.data, ideal.data);  // no dwell
+  const io::FlightLog late_model = run_stand_protocol(p, {}, 99, nullptr, late.column("rotor_angle").front());
+  EXPECT_NEAR(std::remainder(late_model.column("rotor_angle").front() - late.column("rotor_angle").front(), 2 * M_PI), 0.0,
+              0.03 + 2 * M_PI / 4096);  // half a physics step's rotation (552 rad/s x 100 us / 2) and the LSB
+  const io::FlightLog off = run_stand_protocol(p, {}, 99, nullptr, std::fmod(natural + M_PI, 2 * M_PI));
+  const double rms_in_phase = torque_x_rms(record, in_phase), rms_late = torque_x_rms(late, late_model),
+               rms_off = torque_x_rms(record, off);
+  std::printf("[stand phase] torque_x residual: in phase %.3g N m, started 1 rad late and aligned %.3g N m, half a "
+              "revolution off %.3g N m\n", rms_in_phase, rms_late, rms_off);
+  // In phase: the load cell's 2.5e-4 N m over a two-revolution window (~23 samples), ~5e-5.
+  EXPECT_LT(rms_in_phase, 1e-4);
+  EXPECT_GT(rms_off, 20 * rms_in_phase);
+}
+
 TEST(GapStandLog, EncoderDelayRotatesTheMomentByOmegaTau) {
   ScratchDir dir("stand_encoder_delay");
   const StandProtocol p = protocol_from(dir, "cyclic", "spin_up: 0.6\nsegments:\n  - {duration: 0.6, throttle: 0.56, amplitude: 0.08, phase_deg: 0}\n");
@@ -358,10 +389,12 @@ TEST(GapStandIdentProtocol, EachLibraryEntryLeavesItsOwnSignature) {
   const Eigen::MatrixXd y0 = stand_channel_matrix(ideal, grid);
   ASSERT_EQ(y0.cols(), static_cast<Eigen::Index>(stand_channels().size()));
   EXPECT_EQ(stand_regressors(ideal, grid).front().values.size(), grid.size());
-  // The floor: two measured records that differ only in the noise's seed, per channel.
+  // The floor: two measured records against the ideal one in phase with each (the same seed
+  // draws the same start), per channel.
   const Eigen::MatrixXd m1 = stand_channel_matrix(run_stand_protocol(p, {}, 1, &nz), grid);
   const Eigen::MatrixXd m2 = stand_channel_matrix(run_stand_protocol(p, {}, 2, &nz), grid);
-  const Eigen::VectorXd floor = ((m1 - m2).array().square().colwise().mean() / 2).sqrt();
+  const Eigen::MatrixXd y2 = stand_channel_matrix(run_stand_protocol(p, {}, 2, nullptr), grid);
+  const Eigen::VectorXd floor = (((m1 - y0).array().square() + (m2 - y2).array().square()).colwise().mean() / 2).sqrt();
   struct Entry { const char* name; EffectOverlay overlay; };
   const std::vector<Entry> entries = {
       {"esc_lag 10 ms", {{"esc_lag", {{"tau_s", {0.01}}}}}},

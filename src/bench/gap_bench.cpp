@@ -33,11 +33,11 @@ nlohmann::json bench_gap(double flight_s, int threads) {
   const double bare_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   const gap::EffectLibrary lib = gap::load_library(gap::bundled_library_path());
   // Sensitivity replays per entry as `gap` runs them: a scalar entry's range is scanned at 5-6
-  // points (5 counted), a vector entry gets one secant per component.
+  // points (5 counted), a vector entry gets a secant to each side per component.
   int components = 0, probes = 0;
   for (const auto& e : lib.entries) {
     components += e.fitted_size();
-    probes += e.fitted_size() == 1 ? 5 : e.fitted_size();
+    probes += e.fitted_size() == 1 ? 5 : 2 * e.fitted_size();
   }
   const double per_sim_s = replay_s / flight_s;  // a replay's wall time per second of measured flight
   return {{"scenario", scenario_file.string()},

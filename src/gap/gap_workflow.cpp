@@ -32,7 +32,7 @@ namespace {
 constexpr int kNullRecords = 3;      // records the nominal model makes for the noise floor
 constexpr double kBlock_s = 1.0;     // bootstrap block and localisation window length
 constexpr int kMaxRefusals = 3;      // entries the fit may refuse before naming stops
-constexpr int kStepIterations = 4;  // Ceres iterations of a stepwise step's fit
+constexpr int kStepIterations = 4;   // Ceres iterations of a stepwise step's fit
 constexpr int kScanPoints = 5;       // a scalar entry's range is probed at 6 points (ends included)
 
 // One fitted component of a library entry.
@@ -189,8 +189,8 @@ GapResult run_gap(const GapOptions& o) {
   const std::vector<Component> comps = components(lib, nominal_model.get(), ex.kind() == "stand", &not_applicable);
   if (comps.empty()) throw std::runtime_error("gap: no library entry acts on this " + ex.kind() + " experiment");
   const int P = static_cast<int>(comps.size());
-  // Probes of each component: a vector component (an offset, a wind, a bias) acts about
-  // linearly and gets one secant point half-way to the far end of its range; a scalar entry can
+  // Probes of each component: a vector component (an offset, a wind, a bias) gets a secant point
+  // half-way to each end of its range, and the one that explains more is used; a scalar entry can
   // act through a saturation or a threshold (a ground-effect loss, a lag, a deadband), so its
   // range is scanned and the secant goes through the point that explains the residual best.
   struct Probe { int k; double value; };
@@ -205,8 +205,12 @@ GapResult run_gap(const GapOptions& o) {
         if (std::fabs(v - c.baseline) > 0.05 * (c.hi - c.lo)) probes.push_back({k, v});
       }
     } else {
+      // Both sides: a response can be even in the component (a vibration level grows with the
+      // centre of mass's distance from the IMU either way), and a one-sided secant then points
+      // the wrong way for half the truths (a hidden offset of -0.019 m was not found at all).
       const double up = c.hi - c.baseline, down = c.baseline - c.lo;
-      probes.push_back({k, c.baseline + (up >= down ? 0.5 * up : -0.5 * down)});
+      if (up > 0.05 * (c.hi - c.lo)) probes.push_back({k, c.baseline + 0.5 * up});
+      if (down > 0.05 * (c.hi - c.lo)) probes.push_back({k, c.baseline - 0.5 * down});
     }
   }
 

@@ -31,7 +31,7 @@ const std::vector<std::string>& stand_log_columns() {
 }
 
 io::FlightLog run_stand_protocol(const StandProtocol& p, const EffectOverlay& extra, std::uint64_t seed,
-                                 const StandNoise* noise) {
+                                 const StandNoise* noise, std::optional<double> first_rotor_angle) {
   if (p.segments.empty()) throw std::runtime_error(p.file.string() + ": the protocol has no segments");
   ModelPtr model = load_model(p.model);
   for (const auto& ov : p.overlays) apply_overlay_file(model.get(), ov);
@@ -64,6 +64,17 @@ io::FlightLog run_stand_protocol(const StandProtocol& p, const EffectOverlay& ex
   auto& col = log.data;
 
   rig.begin(point_of(p.segments.front(), p.gamma0_deg));
+  if (first_rotor_angle) {
+    // A dwell on the first segment brings the first row's angle to the record's: the row is
+    // logged one sample later, the rotor turning omega meanwhile. Wrapped so that a record
+    // already in phase (up to its LSB's floor and half a step) gets no dwell, not a revolution.
+    const double omega = std::max(rig.rotor_speed_rad_s(), 1.0), half_step = 0.5 * omega * dt;
+    const double sample_s = steps_per_sample * dt;
+    double turn = std::remainder(*first_rotor_angle - rig.rotor_angle_rad() - omega * sample_s - M_PI, 2 * M_PI) + M_PI;
+    if (turn > 2 * M_PI - half_step - 2 * M_PI / 4096) turn = 0;
+    const long dwell = std::lround(turn / omega / dt);
+    for (long k = 0; k < dwell; ++k) rig.advance(point_of(p.segments.front(), p.gamma0_deg));
+  }
   long step = 0;
   for (long k = 0; k < samples; ++k) {
     double force[3] = {0, 0, 0}, torque[3] = {0, 0, 0};

@@ -19,6 +19,7 @@
 //   battery_v, battery_a   V, A: the stand's supply, the pack model of mjcf/powertrain.xml
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,11 +50,16 @@ struct StandNoise {
 
 // Flies the protocol on the stand (the protocol's model, its overlays, its inline effects with
 // `extra` merged over them) and returns the log at the load-cell rate. noise == nullptr: the
-// ideal record (true rotor angle and speed, noise-free wrench and battery); else measured with that noise,
-// drawn from `seed` (the stand's physics has no noise of its own: the seed only draws this).
-// Throws if the load-cell rate does not divide the physics rate.
+// ideal record (true rotor angle, the firmware's noise-free speed estimate, noise-free wrench
+// and battery); else measured with that noise, drawn from `seed`.
+// With `first_rotor_angle`, the log starts after a dwell on the first segment that brings the
+// first row's rotor angle to that value (a model replaying a record that started at another
+// angle; to half a physics step's rotation); else right after the spin-up, so every run of a
+// protocol starts at the same angle (docs/gap.md, session 9: the stand's response is sensitive
+// to the start angle beyond what half a step of alignment removes). Throws if the load-cell
+// rate does not divide the physics rate.
 io::FlightLog run_stand_protocol(const StandProtocol& protocol, const EffectOverlay& extra, std::uint64_t seed,
-                                 const StandNoise* noise);
+                                 const StandNoise* noise, std::optional<double> first_rotor_angle = std::nullopt);
 
 // Writes a log with stand_log_columns() (atomically: a complete file or none).
 void write_stand_log(const std::filesystem::path& path, const io::FlightLog& log);
