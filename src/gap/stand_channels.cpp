@@ -59,7 +59,8 @@ std::vector<Window> windows(const io::FlightLog& log, const std::vector<double>&
       omega += (std::fabs(speed[j + 1]) - omega) * std::clamp((g - t[j]) / (t[j + 1] - t[j]), 0.0, 1.0);
     // The speed over those two revolutions, not one reading: the estimate's jitter
     // (StandNoise::speed_sigma_rad_s) would jitter the length and leak the 1/rev ripple.
-    if (omega > 0 && 2 * M_PI / omega < kFallbackHalfWindow_s) omega = std::fabs(speed_integral.mean(g - 2 * M_PI / omega, g + 2 * M_PI / omega));
+    if (omega > 0 && 2 * M_PI / omega < kFallbackHalfWindow_s)
+      omega = std::fabs(speed_integral.mean(g - 2 * M_PI / omega, g + 2 * M_PI / omega));
     const double half = omega > 0 ? 2 * M_PI / omega : 1e300;  // two revolutions in all
     w[r] = half < kFallbackHalfWindow_s ? Window{g - half, g + half} : Window{g - kFallbackHalfWindow_s, g + kFallbackHalfWindow_s};
   }

@@ -30,17 +30,13 @@ Eigen::MatrixXd StandExperiment::data_channels(const io::FlightLog& record, cons
 
 Experiment::ModelRun StandExperiment::run_model(const EffectOverlay& extra, std::uint64_t seed,
                                                 const std::filesystem::path&) const {
-  // The stand's physics has no noise of its own: the model's prediction is the ideal record. It
-  // is flown per record, in phase with it (model_channels), so only the model is kept here.
-  return {extra, seed, {}};
+  // The stand's physics has no noise of its own: the model's prediction is the ideal record.
+  return {extra, seed, run_stand_protocol(protocol_, extra, seed, nullptr)};
 }
 
-Eigen::MatrixXd StandExperiment::model_channels(const ModelRun& run, const io::FlightLog& record,
+Eigen::MatrixXd StandExperiment::model_channels(const ModelRun& run, const io::FlightLog&,
                                                 const std::vector<double>& grid) const {
-  // Started at the record's first logged rotor angle: the lead-lag transients after each
-  // command change depend on the angle it comes at (docs/gap.md, session 9).
-  const double first_angle = record.column("rotor_angle").front();
-  return stand_channel_matrix(run_stand_protocol(protocol_, run.extra, run.seed, nullptr, first_angle), grid);
+  return stand_channel_matrix(run.log, grid);
 }
 
 io::FlightLog StandExperiment::simulate(const EffectOverlay& extra, std::uint64_t seed,

@@ -71,7 +71,7 @@ io::FlightLog run_stand_protocol(const StandProtocol& p, const EffectOverlay& ex
     const double omega = std::max(rig.rotor_speed_rad_s(), 1.0), half_step = 0.5 * omega * dt;
     const double sample_s = steps_per_sample * dt;
     double turn = std::remainder(*first_rotor_angle - rig.rotor_angle_rad() - omega * sample_s - M_PI, 2 * M_PI) + M_PI;
-    if (turn > 2 * M_PI - half_step - 2 * M_PI / 4096) turn = 0;
+    if (turn > 2 * M_PI - half_step - 2 * M_PI / 4096) turn = 0;  // 4096: the AS5600's 12 bits
     const long dwell = std::lround(turn / omega / dt);
     for (long k = 0; k < dwell; ++k) rig.advance(point_of(p.segments.front(), p.gamma0_deg));
   }
