@@ -7,8 +7,8 @@
 #include <atomic>
 #include <deque>
 #include <memory>
-#include <stdexcept>
 #include <mutex>
+#include <stdexcept>
 
 #include "stand/parallel_jobs.h"
 
@@ -48,9 +48,8 @@ class ReplayCost final : public ceres::CostFunction {
     const bool with_jacobian = want_jacobian || speculate_;
     // Point 0 is theta itself (unless known); points 1..k perturb one component each (inwards
     // at a bound).
-    const bool need_center = cached == nullptr;
     std::vector<int> todo;
-    if (need_center) todo.push_back(0);
+    if (!cached) todo.push_back(0);
     if (with_jacobian)
       for (int c = 1; c <= k; ++c) todo.push_back(c);
     std::vector<Eigen::VectorXd> r(k + 1);
