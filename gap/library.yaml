@@ -44,7 +44,10 @@ entries:
     source: +-2 cm is a battery shifted by half its length on a 2.25 kg airframe; bundled -2 mm along x (docs/airframe.md)
     parameters:
       - {key: com_offset.offset_B_m, absent: [-0.002, 0, 0], range: [-0.02, 0.02]}
-    experiments: [gap/ident_hover_sea.yaml, gap/ident_hover_cea.yaml]
+    # the trim flight first: with an offset of 1.7 cm the identification hover's 0.5 m steps
+    # saturate the cyclic (SEA) or the elevons (CEA), and the record then parts from its model
+    # by noise alone 4-50x more than the floor says (docs/gap.md, session 10)
+    experiments: [gap/ident_trim_sea.yaml, gap/ident_hover_sea.yaml, gap/ident_hover_cea.yaml]
     separates: a constant trim moment in hover proportional to thrust; a gyro bias shows in the rate channels instead
 
   - name: hinge_friction
@@ -95,16 +98,18 @@ entries:
     source: KST DS215MG 0.06 s/60 deg at 8.4 V = 1000 deg/s (bundled 750 deg/s under load); worn or under-volted 150-750 deg/s
     parameters:
       - {key: servo.rate_limit_deg_s, absent: 750, range: [150, 750]}
-    experiments: [gap/ident_hover_cea.yaml]
-    separates: the elevon channels lag only on fast commands (the steps); a backlash acts on every reversal
+    # the doublets first: the identification hover's gentle elevon demands left a hidden rate
+    # limit 1.1-1.8x the floor (docs/gap.md, session 9)
+    experiments: [gap/ident_doublets_cea.yaml, gap/ident_hover_cea.yaml]
+    separates: the elevon channels lag only on fast commands (the doublets' edges); a backlash acts on every reversal
 
   - name: servo_backlash
     description: play in the elevon linkage (a deadband in the servo's response)
     source: KST DS215MG deadband 1 us ~ 0.1 deg (bundled); worn clevises and horn 0.5-3 deg
     parameters:
       - {key: servo.deadband_deg, absent: 0.1, range: [0.1, 3.0]}
-    experiments: [gap/ident_hover_cea.yaml]
-    separates: a limit cycle in yaw/pitch at small commands; a rate limit acts on large ones
+    experiments: [gap/ident_doublets_cea.yaml, gap/ident_hover_cea.yaml]
+    separates: a lag of the elevons' response at every reversal, whatever its size; a rate limit acts on large, fast ones
 
   - name: gyro_bias
     description: uncalibrated gyro offset, in addition to the IMU's random turn-on bias

@@ -7,8 +7,14 @@
 namespace hongsim::gap {
 namespace {
 
-// Vibration level: the accelerometer minus its 50 ms running mean, RMS over 250 ms.
-constexpr double kVibHighpass_s = 0.05, kVibWindow_s = 0.25;
+// The rotors' once-per-revolution ripple (90 rev/s in hover: with the cyclic at A = 0.05,
+// +-20 rad/s on the encoder's speed estimate, +-5 A on the current) is sampled by the log with
+// the rotor's phase, which no model reproduces sample by sample; compared as sampled it parts a
+// record from a model at the right parameters by 15x the floor (docs/gap.md, session 10). Every
+// channel is therefore split at the same 50 ms, 4.5 revolutions in hover: its level, the running
+// mean, compared sample by sample, and for the accelerometer its vibration level, the RMS about
+// that mean over 250 ms.
+constexpr double kRippleAverage_s = 0.05, kVibWindow_s = 0.25;
 
 std::vector<double> running_mean(const std::vector<double>& x, int half) {
   std::vector<double> prefix(x.size() + 1, 0.0);
@@ -22,14 +28,19 @@ std::vector<double> running_mean(const std::vector<double>& x, int half) {
   return out;
 }
 
-std::vector<double> vibration_level(const io::FlightLog& log, const std::string& acc) {
+// Half-width in samples of a centred window of `seconds` on the log's mean sample period.
+int half_window(const io::FlightLog& log, double seconds) {
   const auto& t = log.column("t");
-  const auto& a = log.column(acc);
   const double dt = t.size() > 1 ? (t.back() - t.front()) / (t.size() - 1) : 1.0;
-  const auto mean = running_mean(a, std::max(1, static_cast<int>(std::lround(kVibHighpass_s / dt / 2))));
+  return std::max(1, static_cast<int>(std::lround(seconds / dt / 2)));
+}
+
+std::vector<double> vibration_level(const io::FlightLog& log, const std::string& acc) {
+  const auto& a = log.column(acc);
+  const auto mean = running_mean(a, half_window(log, kRippleAverage_s));
   std::vector<double> sq(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) sq[i] = (a[i] - mean[i]) * (a[i] - mean[i]);
-  auto level = running_mean(sq, std::max(1, static_cast<int>(std::lround(kVibWindow_s / dt / 2))));
+  auto level = running_mean(sq, half_window(log, kVibWindow_s));
   for (double& v : level) v = std::sqrt(v);
   return level;
 }
@@ -53,11 +64,11 @@ std::vector<double> interpolate(const std::vector<double>& t, const std::vector<
 
 std::vector<double> signal(const io::FlightLog& log, const ChannelInfo& ch) {
   if (ch.name.rfind("vib_", 0) == 0) return vibration_level(log, "acc_" + ch.name.substr(4));
-  if (!ch.angle) return log.column(ch.name);
-  // Unwrap so interpolation never crosses the +-pi seam.
   std::vector<double> a = log.column(ch.name);
-  for (std::size_t i = 1; i < a.size(); ++i) a[i] = a[i - 1] + std::remainder(a[i] - a[i - 1], 2 * M_PI);
-  return a;
+  // Unwrapped, so neither the mean nor the interpolation crosses the +-pi seam.
+  if (ch.angle)
+    for (std::size_t i = 1; i < a.size(); ++i) a[i] = a[i - 1] + std::remainder(a[i] - a[i - 1], 2 * M_PI);
+  return running_mean(a, half_window(log, kRippleAverage_s));
 }
 
 }  // namespace

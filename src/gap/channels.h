@@ -19,7 +19,8 @@ struct ChannelInfo {
 const std::vector<ChannelInfo>& residual_channels();
 int channel_index(const std::string& name);  // throws if unknown
 
-// y(r, c): channel c at grid time r, linearly interpolated from the log.
+// y(r, c): channel c at grid time r, linearly interpolated from the log after a 50 ms running
+// mean (the rotors' once-per-rev ripple is the vibration channels' business).
 Eigen::MatrixXd channel_matrix(const io::FlightLog& log, const std::vector<double>& grid);
 
 // measured - model, angles wrapped.
