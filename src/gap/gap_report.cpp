@@ -167,8 +167,10 @@ void write_gap_report(const ReportInputs& in) {
     md << "| " << k << " | " << num(v.get<double>(), 3) << " | " << num(j["gap_after"][k].get<double>(), 3) << " |\n";
   md << "\n| metric | measured | model before | model after |\n|---|---|---|---|\n";
   for (const auto& [k, v] : j["metrics"]["measured"].items()) {
-    auto val = [](const nlohmann::json& x) { return x.is_null() ? std::string("-") : num(x.get<double>()); };
-    md << "| " << k << " | " << val(v) << " | " << val(j["metrics"]["before"][k]) << " | " << val(j["metrics"]["after"][k]) << " |\n";
+    // A model without a re-flight (equation error alone) has no metrics: "-".
+    auto val = [](const nlohmann::json& x) { return x.is_number() ? num(x.get<double>()) : std::string("-"); };
+    auto model = [&](const char* which) { return j["metrics"][which].value(k, nlohmann::json()); };
+    md << "| " << k << " | " << val(v) << " | " << val(model("before")) << " | " << val(model("after")) << " |\n";
   }
   if (in.plots) {
     md << "\n![measured vs model](fit.png)\n\n";

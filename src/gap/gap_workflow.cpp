@@ -560,7 +560,35 @@ GapResult run_gap(const GapOptions& o) {
     contribution[comps[use[j]].entry] += sp.S.col(use[j]) * (theta_fit[j] - comps[use[j]].baseline);
   sp.r = r_now;
   const std::vector<double> confidence = bootstrap_confidence(sp, chosen, contribution, o.selection);
-  const double ms1 = r_now.squaredNorm() / floor_ss;
+  const double ms1_nominal_floor = r_now.squaredNorm() / floor_ss;
+  // What the fit leaves is judged against the fitted model's own floor, per channel the larger
+  // of the two: a named effect that pushes the closed loop towards an authority limit (a centre
+  // of mass 1.8 cm off takes half the cyclic in hover) makes the same noise move the flight
+  // more, and against the nominal floor a right fit of com_offset still left 1.8x.
+  std::vector<double> floor_ratio(C, 1.0);
+  if (!use.empty()) {
+    const EffectOverlay fitted_extra = overlay_for(comps, use, theta_fit);
+    std::vector<Eigen::MatrixXd> diffs(kNullRecords);
+    run_parallel(kNullRecords, o.threads, [&](int k) {
+      const io::FlightLog rec = ex.simulate(fitted_extra, o.model_seed + 1 + k, work / ("fitted_floor" + std::to_string(k)));
+      diffs[k] = rows_where(experiment_residual(ch, ex.data_channels(rec, grid), ex.model_channels(fitted_run, rec, grid)), train);
+    });
+    for (int c : active) {
+      double ms = 0;
+      for (const auto& d : diffs) ms += mean_square(d.col(c));
+      floor_ratio[c] = std::max(1.0, ms / diffs.size() / (st[c].scale * st[c].scale));
+    }
+  }
+  double ss1 = 0;
+  {
+    const long rows_t = static_cast<long>(resid0_train.rows());
+    long i = 0;
+    for (int c : active) {
+      ss1 += r_now.segment(i, rows_t).squaredNorm() / floor_ratio[c];
+      i += rows_t;
+    }
+  }
+  const double ms1 = ss1 / floor_ss;
   const double p_overall1 = f_test_p(ms1, n_eff_stack, n_eff_floor);
 
   // Verdict.
@@ -709,11 +737,14 @@ GapResult run_gap(const GapOptions& o) {
   j["experiment"] = ex.kind();
   j["metrics"] = {{"measured", ex.metrics(test_measured)}, {"before", ex.metrics(nominal_run.log)},
                   {"after", ex.metrics(fitted_run.log)}};
+  for (std::size_t i = 0; i < active.size(); ++i)  // the floor the fit's remainder is judged against
+    channels_json[i]["floor_rms_after_fit"] = st[active[i]].scale * std::sqrt(floor_ratio[active[i]]);
   j["channels"] = channels_json;
   j["localisation"] = localisation;
   j["statistics"] = {{"alpha", alpha}, {"rows", n_rows}, {"effective_samples", n_eff_stack},
                      {"effective_channels", m_eff}, {"channels", active.size()}, {"ms_over_floor_before", ms0}, {"p_before", p_overall0},
-                     {"ms_over_floor_after_fit", ms1}, {"p_after_fit", p_overall1},
+                     {"ms_over_floor_after_fit", ms1}, {"ms_over_nominal_floor_after_fit", ms1_nominal_floor},
+                     {"p_after_fit", p_overall1},
                      {"remaining_share_of_excess", excess0 > 0 ? excess1 / excess0 : 0.0},
                      {"selection", "forward stepwise, partial F and BIC in effective samples; moving-block bootstrap"},
                      {"bootstrap", o.selection.bootstrap}, {"block_s", kBlock_s}};
