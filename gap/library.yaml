@@ -82,6 +82,22 @@ entries:
     experiments: [stand/ident_stand.yaml, gap/ident_hover_sea.yaml, gap/ident_hover_cea.yaml]
     separates: battery_v falls with battery_a; a mass error raises battery_a without the extra sag
 
+  - name: motor_kv
+    description: the motor's speed constant off its label (magnet strength, winding tolerance)
+    source: T-Motor MN5006 KV450 (rotor.xml); hobby outrunners measure within a few to 7 % of their label; 420-480 rpm/V
+    parameters:
+      - {key: motor_esc.kv_rpm_per_v, absent: 450, range: [420, 480]}
+    experiments: [stand/ident_stand.yaml, gap/ident_hover_cea.yaml]
+    separates: the rotor speed per volt moves at every throttle and the torque per amp with it; a resistance only matters under load
+
+  - name: motor_winding_resistance
+    description: winding, ESC and lead resistance off the estimate, or a winding hot after a long hover
+    source: rotor.xml 0.16 ohm = MN5006-class winding ~0.12 ohm (estimate) + F35A FETs, shunt and leads ~0.04 ohm; copper +0.39 %/K (a winding 100 K hot adds ~0.05 ohm); 0.12-0.24 ohm
+    parameters:
+      - {key: motor_esc.resistance_ohm, absent: 0.16, range: [0.12, 0.24]}
+    experiments: [stand/ident_stand.yaml, gap/ident_hover_cea.yaml]
+    separates: the rotor speed per throttle falls with the motor's current while battery_v does not sag; a pack's resistance sags battery_v
+
   - name: elevon_ground_effect
     description: loss of elevon authority near the ground, where the floor stops the slipstream under the elevons (the paper's take-off story)
     source: paper SI/SIV-A after Baker et al. 1970; k = 1 by no-penetration, h0 ~ 0.87 D from impingement-zone thickness (Beltaos & Rajaratnam 1974); mjcf/airframe_aero.xml

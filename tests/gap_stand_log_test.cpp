@@ -404,6 +404,8 @@ TEST(GapStandIdentProtocol, EachLibraryEntryLeavesItsOwnSignature) {
       {"blade_imbalance 2 g", {{"blade_mass_imbalance", {{"delta_kg", {0.002}}}}}},
       {"thrust_loss 0.1", {{"rotor_thrust_loss", {{"fraction", {0.1, 0.0}}}}}},
       {"battery 0.1 ohm", {{"battery", {{"internal_resistance_ohm", {0.1}}}}}},
+      {"motor_kv 430 rpm/V", {{"motor_esc", {{"kv_rpm_per_v", {430.0}}}}}},
+      {"motor resistance 0.2 ohm", {{"motor_esc", {{"resistance_ohm", {0.2}}}}}},
   };
   std::vector<Eigen::VectorXd> signature;
   for (const auto& e : entries) {
