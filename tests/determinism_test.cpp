@@ -137,7 +137,10 @@ TEST(Determinism, StandSweepDoesNotDependOnTheThreadCount) {
   EXPECT_EQ(stand_json(one).dump(), stand_json(two).dump());
   expect_same_measurement(one.hover, two.hover, "hover");
   EXPECT_TRUE(same_bits(&one.hover_throttle, &two.hover_throttle, 1));
-  EXPECT_TRUE(same_bits(&one.lag.coupled_per_rev, &two.lag.coupled_per_rev, 1));
+  ASSERT_EQ(one.modes.size(), two.modes.size());
+  for (std::size_t i = 0; i < one.modes.size(); ++i)
+    for (std::size_t k = 0; k < one.modes[i].modes.size(); ++k)
+      EXPECT_TRUE(same_bits(&one.modes[i].modes[k].lambda_im, &two.modes[i].modes[k].lambda_im, 1));
 }
 
 }  // namespace

@@ -36,12 +36,14 @@ void add_stand_command(CLI::App& app) {
     }
     const StandSweepResult r = run_stand_sweep(o);
     write_stand_outputs(r, o, args->out);
-    std::printf("stand: hover C=%.3f, K_a=%.2f N m, gamma0=%.1f deg, lag mode %.2f/rev -> %s/report.md\n",
+    std::printf("stand: hover C=%.3f, K_a=%.2f N m, gamma0=%.1f deg, collective lag mode %.3f/rev -> %s/report.md\n",
                 r.hover_throttle, [&] {
                   for (const auto& t : r.throttles) if (t.thrust_fraction == 1.0) return t.k_a.slope;
                   return 0.0; }(),
                 [&] { for (const auto& t : r.throttles) if (t.thrust_fraction == 1.0) return t.phase.gamma0_deg;
-                  return 0.0; }(), r.lag.coupled_per_rev, args->out.c_str());
+                  return 0.0; }(),
+                [&] { const RotorMode* m = find_mode(hover_modes(r), "lag_collective"); return m ? m->per_rev : 0.0; }(),
+                args->out.c_str());
   });
 }
 

@@ -22,10 +22,17 @@ nlohmann::json stand_json(const StandSweepResult& r) {
                   {"speed_rad_s", r.hover.speed_rad_s},
                   {"current_A", 2 * r.hover.battery_current_a},
                   {"current_A_per_rotor", r.hover.battery_current_a},
-                  {"motor_current_A", r.hover.motor_current_a},
-                  {"lag_frequency_per_rev", r.lag.coupled_per_rev},
-                  {"lag_frequency_per_rev_hub_held", r.lag.isolated_per_rev},
-                  {"lag_damping_ratio", r.lag.coupled_damping_ratio}};
+                  {"motor_current_A", r.hover.motor_current_a}};
+  // Every mode of every linearization (rotor_modes.h), oscillatory ones first.
+  json modes = json::array();
+  for (const RotorModes& lin : r.modes)
+    for (const RotorMode& m : lin.modes) {
+      if (!std::isfinite(m.time_constant_s)) continue;  // neutral (the battery's charge)
+      modes.push_back({{"name", m.name}, {"per_rev", m.per_rev}, {"damping", m.damping_ratio},
+                       {"time_constant_s", m.time_constant_s}, {"with", lin.with}, {"throttle", lin.throttle},
+                       {"speed_rad_s", lin.speed_rad_s}});
+    }
+  doc["modes"] = modes;
   doc["max_thrust_N"] = r.full_throttle.thrust_n;
   const IncidenceResult& inc = r.incidence;
   doc["incidence"] = {{"throttle", inc.throttle},

@@ -158,10 +158,27 @@ void write_stand_outputs(const StandSweepResult& r, const StandSweepOptions& o,
      << "| hover speed | " << fmt(r.hover.speed_rad_s, 1) << " rad/s (" << fmt(r.hover.speed_rad_s / (2 * M_PI), 1)
      << " rev/s) | k_T = 3.9e-5 -> 531 rad/s |\n"
      << "| hover battery current, two rotors | " << fmt(2 * r.hover.battery_current_a, 2) << " A | paper: 12 A |\n"
-     << "| full-throttle thrust | " << fmt(r.full_throttle.thrust_n, 2) << " N | paper: 27.6 N (T/W 2.5) |\n"
-     << "| lead-lag mode, free hub (what modulation excites) | " << fmt(r.lag.coupled_per_rev) << " /rev, damping "
-     << fmt(r.lag.coupled_damping_ratio, 3) << " | keep clear of 1/rev |\n"
-     << "| lead-lag mode, hub speed held (centrifugal only) | " << fmt(r.lag.isolated_per_rev) << " /rev | 0.4-0.5 /rev for these geometries |\n\n";
+     << "| full-throttle thrust | " << fmt(r.full_throttle.thrust_n, 2) << " N | paper: 27.6 N (T/W 2.5) |\n\n";
+
+  md << "## Lead-lag modes (linearization of the spinning rotor)\n\n"
+     << "The step map over a twelfth of a revolution, by central differences about the steady spin "
+        "at A = 0 (src/stand/rotor_modes.h). Collective: both blades swing the same way about the "
+        "shaft and react on the hub, the mode the cyclic's once-per-revolution torque drives; "
+        "differential: the blades against each other, the hub still (its frequency is the centrifugal "
+        "one, 0.4-0.5 /rev for these geometries). Hinge dry friction is left out where marked: "
+        "perturbed, a sticking hinge stays stuck and its lag modes vanish from the linearization.\n\n"
+     << "| physics | throttle | speed (rad/s) | collective (/rev) | damping | differential (/rev) | damping |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  for (const RotorModes& lin : r.modes) {
+    std::string with;
+    for (const auto& w : lin.with) with += (with.empty() ? "" : " + ") + w;
+    const RotorMode* c = find_mode(lin, "lag_collective");
+    const RotorMode* d = find_mode(lin, "lag_differential");
+    auto cell = [&](const RotorMode* m) { return m ? fmt(m->per_rev, 3) + " | " + fmt(m->damping_ratio, 3) : std::string("- | -"); };
+    md << "| " << with << " | " << fmt(lin.throttle, 3) << " | " << fmt(lin.speed_rad_s, 1) << " | " << cell(c) << " | "
+       << cell(d) << " |\n";
+  }
+  md << "\n";
 
   md << "## The mixer's assumptions, tested\n\n"
      << "| assumption (paper eq. 2) | verdict | numbers |\n|---|---|---|\n";

@@ -135,72 +135,15 @@ void set_hinge_skew(mjModel* m, double skew_deg) {
   mj_setConst(m, d.get());
 }
 
-namespace {
-
-struct RingDown { double per_rev, damping_ratio; };
-
-// Excites the lead-lag motion with a 0.5 ms pulse on `dof` and measures the ring-down of
-// blade 1's hinge angle: frequency from zero crossings, damping from the peak decay.
-RingDown ring_down(Simulation& sim, const RotorRef& rotor, int dof, double pulse_n_m) {
-  mjData* d = sim.data();
-  const double dt = sim.model()->opt.timestep;
-  const int n_pulse = std::max(1, static_cast<int>(std::lround(5e-4 / dt)));  // 0.5 ms at any dt
-  std::vector<double> hinge, t;
-  for (int k = 0, n = static_cast<int>(0.3 / dt); k < n; ++k) {
-    sim.step1();
-    sim.apply_effects();
-    d->qfrc_applied[dof] = k < n_pulse ? pulse_n_m : 0.0;
-    sim.step2();
-    hinge.push_back(d->qpos[rotor.blades[0].hinge_qpos]);
-    t.push_back(d->time);
-  }
-  d->qfrc_applied[dof] = 0;
-  double mean = 0;
-  for (std::size_t k = hinge.size() / 2; k < hinge.size(); ++k) mean += hinge[k];
-  mean /= static_cast<double>(hinge.size() - hinge.size() / 2);
-  std::vector<double> crossings, peaks;
-  double peak = 0;
-  for (std::size_t k = 20; k < hinge.size(); ++k) {
-    const double a = hinge[k - 1] - mean, b = hinge[k] - mean;
-    peak = std::max(peak, std::fabs(b));
-    if (a * b < 0) {
-      crossings.push_back(t[k - 1] + (t[k] - t[k - 1]) * a / (a - b));
-      peaks.push_back(peak);
-      peak = 0;
-    }
-  }
-  if (crossings.size() < 4) return {0.0, 0.0};
-  const double f = (crossings.size() - 1) / 2.0 / (crossings.back() - crossings.front());
-  double zeta = 0;
-  if (peaks.size() > 6 && peaks[1] > 0 && peaks[5] > 0) {
-    const double delta = std::log(peaks[1] / peaks[5]) / 2.0;  // 4 half cycles = 2 cycles
-    zeta = delta / std::sqrt(4 * M_PI * M_PI + delta * delta);
-  }
-  const double rev_hz = std::fabs(d->qvel[rotor.spin_dof]) / (2 * M_PI);
-  return {f / rev_hz, zeta};
+const RotorMode* find_mode(const RotorModes& modes, const std::string& name) {
+  for (const RotorMode& m : modes.modes)
+    if (m.name == name) return &m;
+  return nullptr;
 }
 
-}  // namespace
-
-LagMode measure_lag_mode(const std::filesystem::path& model, double throttle) {
-  // Coupled: the free hub on its motor, excited through the hub as a torque ripple would.
-  Simulation free_hub(load_model(model), "lag mode");
-  const RotorRef rotor = find_rotors(free_hub.model()).at(0);
-  free_hub.set_throttle(0, throttle);
-  for (int k = 0, n = static_cast<int>(0.6 / free_hub.model()->opt.timestep); k < n; ++k) free_hub.step();
-  const RingDown coupled = ring_down(free_hub, rotor, rotor.spin_dof, 2.0);
-
-  // Isolated: the same steady state with a hub so heavy its speed cannot change.
-  ModelPtr held_model = load_model(model);
-  held_model->dof_armature[rotor.spin_dof] = 1e3;
-  Simulation held(std::move(held_model), "lag mode (hub held)");
-  const mjModel* m = held.model();
-  mju_copy(held.data()->qpos, free_hub.data()->qpos, m->nq);
-  mju_copy(held.data()->qvel, free_hub.data()->qvel, m->nv);
-  mju_copy(held.data()->userdata, free_hub.data()->userdata, m->nuserdata);
-  for (int k = 0; k < 1000; ++k) held.step();
-  const RingDown isolated = ring_down(held, rotor, rotor.blades[0].hinge_dof, 0.5);
-  return {coupled.per_rev, isolated.per_rev, coupled.damping_ratio};
+const RotorModes& hover_modes(const StandSweepResult& r) {
+  if (r.modes.empty()) throw std::logic_error("stand sweep: no modes");
+  return r.modes.front();
 }
 
 StandSweepResult run_stand_sweep(const StandSweepOptions& o) {
@@ -270,7 +213,16 @@ StandSweepResult run_stand_sweep(const StandSweepOptions& o) {
       r.convergence[job - n_sweep_jobs] = {dt, fit_amplitudes(amps, 1.0).slope,
                                            fit_phase(phases, r.spin_sign).gamma0_deg};
     } else if (job == n_sweep_jobs + n_dt) {
-      r.lag = measure_lag_mode(model_path, hover_throttle);
+      // Hover first (hover_modes), then the other throttles, then the hover variants.
+      RotorModesOptions smooth;
+      smooth.hinge_friction = false;
+      r.modes.push_back(rotor_modes(model_path, hover_throttle, 0, smooth));
+      for (const auto& t : r.throttles)
+        if (t.throttle != hover_throttle) r.modes.push_back(rotor_modes(model_path, t.throttle, 0, smooth));
+      RotorModesOptions mechanics = smooth;
+      mechanics.aerodynamics = mechanics.motor = false;
+      r.modes.push_back(rotor_modes(model_path, hover_throttle, r.modes.front().speed_rad_s, mechanics));
+      r.modes.push_back(rotor_modes(model_path, hover_throttle, 0, RotorModesOptions{}));
       StandRig rig(stand_model(o), o.rig);
       r.hover = rig.measure({hover_throttle, 0, 0, 0, 0});
       r.full_throttle = rig.measure({1.0, 0, 0, 0, 0});

@@ -1,13 +1,14 @@
 #pragma once
 // `hongsim stand`: the test-stand campaign the paper's authors ran to calibrate their mixer,
 // on the virtual stand. Sweeps amplitude A, commanded phase phi, nominal throttle C and
-// axial inflow, and the rotor at incidence; fits K_a and gamma0; measures the lead-lag mode;
+// axial inflow, and the rotor at incidence; fits K_a and gamma0; linearizes the rotor for its modes;
 // runs the dt convergence study. The results carry everything the hinge-dynamics validation
 // report needs.
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "stand/rotor_modes.h"
 #include "stand/stand_rig.h"
 
 namespace hongsim {
@@ -64,11 +65,6 @@ struct ThrottleResult {
   const StandMeasurement& at_amplitude(double a) const;
 };
 
-struct LagMode {
-  double coupled_per_rev;    // free hub on its motor: the mode a torque modulation excites
-  double isolated_per_rev;   // hub speed held: centrifugal lag stiffness alone
-  double coupled_damping_ratio;
-};
 
 struct ConvergencePoint { double dt, k_a, gamma0_deg; };
 
@@ -77,7 +73,10 @@ struct StandSweepResult {
   double spin_sign;
   StandMeasurement hover;
   double hover_throttle;
-  LagMode lag;
+  // The rotor's modes at every throttle (aerodynamics and motor, hinges without their dry
+  // friction, which a linearization cannot hold), and at hover the mechanics alone and the
+  // hinges with friction.
+  std::vector<RotorModes> modes;
   StandMeasurement full_throttle;
   std::vector<ThrottleResult> throttles;
   std::vector<ConvergencePoint> convergence;
@@ -92,8 +91,10 @@ StandSweepResult run_stand_sweep(const StandSweepOptions& options);
 // Throttle giving `thrust_n` at A = 0, still air (secant on T ~ C^2).
 double find_throttle_for_thrust(StandRig& rig, double thrust_n);
 
-// Lead-lag natural frequency per revolution at `throttle` (ring-down after a hub impulse).
-LagMode measure_lag_mode(const std::filesystem::path& model, double throttle);
+// The mode called `name` of a linearization (nullptr if it has none).
+const RotorMode* find_mode(const RotorModes& modes, const std::string& name);
+// The hover linearization with aerodynamics and motor (the first of StandSweepResult::modes).
+const RotorModes& hover_modes(const StandSweepResult& r);
 
 // The stand.json document (schema in the issue / docs/stand.md).
 nlohmann::json stand_json(const StandSweepResult& r);
