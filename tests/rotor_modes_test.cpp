@@ -62,7 +62,7 @@ double ring_down_per_rev(Simulation& sim, int dof, double pulse) {
 RotorModes mechanics_modes() {
   RotorModesOptions o;
   o.aerodynamics = o.motor = o.hinge_friction = false;
-  return rotor_modes(bundled_model("test_stand.xml"), 0, kSpeed, o);
+  return rotor_modes(load_model(bundled_model("test_stand.xml")), 0, kSpeed, o);
 }
 
 TEST(RotorModes, MechanicsAloneIsAnEquilibriumWithTwoLightlyDampedLagModes) {

@@ -149,10 +149,10 @@ TEST(StandRegression, LagModesConvergeWithDt) {
   const double c = 0.559646;
   RotorModesOptions smooth;
   smooth.hinge_friction = false;
-  const RotorModes base = rotor_modes(bundled_model("test_stand.xml"), c, 0, smooth);
+  const RotorModes base = rotor_modes(load_model(bundled_model("test_stand.xml")), c, 0, smooth);
   test::TempMjcfDir dir("lag_dt");
   dir.replace("environment.xml", "timestep=\"0.0001\"", "timestep=\"0.00005\"");
-  const RotorModes half = rotor_modes(dir.path("test_stand.xml"), c, 0, smooth);
+  const RotorModes half = rotor_modes(load_model(dir.path("test_stand.xml")), c, 0, smooth);
   for (const char* name : {"lag_collective", "lag_differential"}) {
     ASSERT_TRUE(find_mode(base, name) && find_mode(half, name)) << name;
     std::printf("[lag dt] %s %.4f / %.4f /rev\n", name, find_mode(base, name)->per_rev, find_mode(half, name)->per_rev);

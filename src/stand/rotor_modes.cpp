@@ -71,9 +71,7 @@ Eigen::VectorXd read_state(mjData* d, const std::vector<Coordinate>& x) {
 
 }  // namespace
 
-RotorModes rotor_modes(const std::filesystem::path& model_path, double throttle, double speed_rad_s,
-                       const RotorModesOptions& o) {
-  ModelPtr model = load_model(model_path);
+RotorModes rotor_modes(ModelPtr model, double throttle, double speed_rad_s, const RotorModesOptions& o) {
   mjModel* m = model.get();
   RotorModes out{};
   out.throttle = throttle;
@@ -82,25 +80,29 @@ RotorModes rotor_modes(const std::filesystem::path& model_path, double throttle,
   if (!o.hinge_friction) set_param(m, "blade_hinge.frictionloss_nm", {0});
   out.with.push_back("mechanics");
   if (o.aerodynamics) out.with.push_back("aerodynamics");
-  if (o.motor) out.with.push_back("motor");
+  out.with.push_back(o.motor ? "motor" : o.drive_torque_n_m != 0 ? "torque_source" : "free_hub");
   if (o.hinge_friction) out.with.push_back("hinge_friction");
 
   Simulation sim(std::move(model), "rotor modes");
   const RotorRef rotor = find_rotors(sim.model()).at(0);
+  bool sticking = false;
+  for (const BladeRef& b : rotor.blades) sticking = sticking || sim.model()->dof_frictionloss[b.hinge_dof] > 0;
   mjData* d = sim.data();
   const double dt = sim.model()->opt.timestep;
   if (o.motor) {
     sim.set_throttle(0, throttle);
   } else {
     if (!(speed_rad_s > 0)) throw std::invalid_argument("rotor_modes: a hub without its motor needs a speed");
-    // Free hub: no drive, spun to the speed. With aerodynamics the drag torque slows it, so the
-    // state is an equilibrium only without them (the caller's "mechanics alone").
+    // The motor's actuator holds the drive torque: with the motor effect off nothing writes it.
+    // The speed settles where the rotor's drag torque balances it (stable: drag grows with speed).
     d->qvel[rotor.spin_dof] = rotor.spin_sign * speed_rad_s;
+    d->ctrl[rotor.motor_actuator] = o.drive_torque_n_m;
   }
   for (int k = 0, n = static_cast<int>(o.settle_s / dt); k < n; ++k) sim.step();
   const double omega = std::fabs(d->qvel[rotor.spin_dof]);
   if (!(omega > 1)) throw std::runtime_error("rotor_modes: the rotor is not spinning");
   out.speed_rad_s = omega;
+  out.drive_torque_n_m = d->ctrl[rotor.motor_actuator];
 
   const int steps = std::max(1, static_cast<int>(std::lround(2 * M_PI / omega / 12 / dt)));
   out.h_s = steps * dt;
@@ -157,6 +159,9 @@ RotorModes rotor_modes(const std::filesystem::path& model_path, double throttle,
     for (std::size_t b = 0; b < kBladesPerRotor; ++b) hinge_rate += std::abs(v[kBladesPerRotor + b]);
     if (mode.per_rev > 0.02 && share_hinge > 1e-4) {
       mode.name = hub_rate > 1e-3 * hinge_rate ? "lag_collective" : "lag_differential";
+      // A perturbed hinge with dry friction sticks; what moves is MuJoCo's soft friction
+      // constraint relaxing (its solref time constant, 0.02 s by default), not a lag mode.
+      if (sticking) mode.name = "hinge_stuck";
     } else if (share_hinge + share_hub > 0.5) {
       mode.name = share_hinge > share_hub ? "lag_overdamped" : "hub_speed";
     } else {

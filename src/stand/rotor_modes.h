@@ -13,15 +13,18 @@
 // State: every hinge angle, every joint rate (the hub's speed among them) and the effects'
 // continuous states in mjData::userdata (motor currents, dynamic inflow, ESC lag, the battery);
 // not the hub angle, the command delay line (the command is constant) or telemetry.
-#include <filesystem>
 #include <string>
 #include <vector>
+
+#include "sim/model.h"
 
 namespace hongsim {
 
 struct RotorModesOptions {
   bool aerodynamics = true;    // blade-element loads and inflow; off: in vacuum
-  bool motor = true;           // motor, ESC and battery; off: a free hub spun to the speed
+  bool motor = true;           // motor, ESC and battery; off: the hub spun to the speed and
+                               // driven by drive_torque_n_m (an ideal torque source: no back-EMF)
+  double drive_torque_n_m = 0;
   bool hinge_friction = true;  // the hinges' dry friction (MuJoCo frictionloss); off: none
   double settle_s = 1.5;       // spin-up and settling before the linearization
 };
@@ -36,6 +39,7 @@ struct RotorMode {
 
 struct RotorModes {
   double throttle, speed_rad_s, h_s;
+  double drive_torque_n_m;        // the motor's shaft torque at the steady state
   std::vector<std::string> with;  // the physics included
   std::vector<RotorMode> modes;   // oscillatory ones first, by frequency
   // The steady state's own drift over h (largest hinge-rate change, rad/s): the lag motion
@@ -44,7 +48,7 @@ struct RotorModes {
 };
 
 // `throttle` is the law's C; without the motor the hub is spun to `speed_rad_s` (> 0) instead.
-RotorModes rotor_modes(const std::filesystem::path& model, double throttle, double speed_rad_s,
-                       const RotorModesOptions& options);
+// The options' switches are applied to `model` (a stand model, test_stand.xml or a variant).
+RotorModes rotor_modes(ModelPtr model, double throttle, double speed_rad_s, const RotorModesOptions& options);
 
 }  // namespace hongsim

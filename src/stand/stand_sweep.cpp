@@ -213,16 +213,21 @@ StandSweepResult run_stand_sweep(const StandSweepOptions& o) {
       r.convergence[job - n_sweep_jobs] = {dt, fit_amplitudes(amps, 1.0).slope,
                                            fit_phase(phases, r.spin_sign).gamma0_deg};
     } else if (job == n_sweep_jobs + n_dt) {
-      // Hover first (hover_modes), then the other throttles, then the hover variants.
+      // Hover first (hover_modes), then the other throttles, then the hover variants: the
+      // mechanics alone, the motor replaced by its steady torque, the hinges' dry friction.
       RotorModesOptions smooth;
       smooth.hinge_friction = false;
-      r.modes.push_back(rotor_modes(model_path, hover_throttle, 0, smooth));
+      r.modes.push_back(rotor_modes(stand_model(o), hover_throttle, 0, smooth));
       for (const auto& t : r.throttles)
-        if (t.throttle != hover_throttle) r.modes.push_back(rotor_modes(model_path, t.throttle, 0, smooth));
+        if (t.throttle != hover_throttle) r.modes.push_back(rotor_modes(stand_model(o), t.throttle, 0, smooth));
       RotorModesOptions mechanics = smooth;
       mechanics.aerodynamics = mechanics.motor = false;
-      r.modes.push_back(rotor_modes(model_path, hover_throttle, r.modes.front().speed_rad_s, mechanics));
-      r.modes.push_back(rotor_modes(model_path, hover_throttle, 0, RotorModesOptions{}));
+      r.modes.push_back(rotor_modes(stand_model(o), hover_throttle, r.modes.front().speed_rad_s, mechanics));
+      RotorModesOptions torque_source = smooth;
+      torque_source.motor = false;
+      torque_source.drive_torque_n_m = r.modes.front().drive_torque_n_m;
+      r.modes.push_back(rotor_modes(stand_model(o), hover_throttle, r.modes.front().speed_rad_s, torque_source));
+      r.modes.push_back(rotor_modes(stand_model(o), hover_throttle, 0, RotorModesOptions{}));
       StandRig rig(stand_model(o), o.rig);
       r.hover = rig.measure({hover_throttle, 0, 0, 0, 0});
       r.full_throttle = rig.measure({1.0, 0, 0, 0, 0});
