@@ -13,6 +13,7 @@
 #include "sim/model.h"
 #include "sim/params.h"
 #include "sim/simulation.h"
+#include "stand/analytic_rotor.h"
 #include "stand/rotor_modes.h"
 #include "stand/stand_sweep.h"
 
@@ -115,5 +116,55 @@ TEST(RotorModes, CollectiveModeFallsTowardsTheCentrifugalOneAsTheHubGetsHeavier)
   EXPECT_GT(per_rev[2], centrifugal);
 }
 
+// ---------------------------------------------------------------------------------------------
+// The analytic model's mechanics (stand/analytic_rotor.h) against the MuJoCo linearization, over
+// rotor designs: the blades' mass, the bell's inertia, the hinges' skew, offset and damping.
+
+struct Design {
+  const char* name;
+  double blade_mass_scale = 1, armature_scale = 1, skew_deg = 45, hinge_offset_m = 0.018, damping_scale = 1;
+};
+
+ModelPtr design_model(const Design& d) {
+  ModelPtr m = load_model(bundled_model("test_stand.xml"));
+  mjModel* mm = m.get();
+  const RotorRef r = find_rotors(mm).at(0);
+  for (const BladeRef& b : r.blades) {
+    mm->body_mass[b.body] *= d.blade_mass_scale;
+    for (int i = 0; i < 3; ++i) mm->body_inertia[3 * b.body + i] *= d.blade_mass_scale;
+    mm->body_pos[3 * b.body] = std::copysign(d.hinge_offset_m, mm->body_pos[3 * b.body]);
+    mm->dof_damping[b.hinge_dof] *= d.damping_scale;
+  }
+  mm->dof_armature[r.spin_dof] *= d.armature_scale;
+  if (d.skew_deg != 45) set_hinge_skew(mm, d.skew_deg);
+  DataPtr data(mj_makeData(mm));
+  mj_setConst(mm, data.get());
+  return m;
+}
+
+TEST(AnalyticRotor, MechanicsMatchesTheLinearizedSimulatorOverRotorDesigns) {
+  const std::vector<Design> designs = {
+      {"bundled"}, {"blades x2", 2.0}, {"blades x0.5", 0.5}, {"bell x3", 1, 3.0}, {"bell x10", 1, 10.0},
+      {"skew 30", 1, 1, 30}, {"skew 60", 1, 1, 60}, {"offset 25 mm", 1, 1, 45, 0.025},
+      {"offset 10 mm", 1, 1, 45, 0.010}, {"damping x100", 1, 1, 45, 0.018, 100}};
+  RotorModesOptions mechanics;
+  mechanics.aerodynamics = mechanics.motor = mechanics.hinge_friction = false;
+  for (const Design& d : designs) {
+    ModelPtr m = design_model(d);
+    const AnalyticLagModes a = analytic_lag_modes(analytic_rotor_from_model(m.get(), find_rotors(m.get()).at(0)), kSpeed);
+    const RotorModes sim = rotor_modes(design_model(d), 0, kSpeed, mechanics);
+    const RotorMode* c = find_mode(sim, "lag_collective");
+    const RotorMode* df = find_mode(sim, "lag_differential");
+    ASSERT_TRUE(c && df) << d.name;
+    std::printf("[analytic rotor] %-13s collective %.4f / %.4f /rev (damping %.4f / %.4f), differential %.4f / %.4f /rev\n",
+                d.name, a.collective.per_rev, c->per_rev, a.collective.damping_ratio, c->damping_ratio,
+                a.differential.per_rev, df->per_rev);
+    EXPECT_NEAR(a.collective.per_rev, c->per_rev, 0.005 * c->per_rev) << d.name;
+    EXPECT_NEAR(a.differential.per_rev, df->per_rev, 0.005 * df->per_rev) << d.name;
+    EXPECT_NEAR(a.collective.damping_ratio, c->damping_ratio, 0.05 * c->damping_ratio + 1e-4) << d.name;
+    EXPECT_NEAR(a.differential.damping_ratio, df->damping_ratio, 0.05 * df->damping_ratio + 1e-4) << d.name;
+    EXPECT_NEAR(a.equilibrium_angle[0], 0, 1e-9) << d.name;
+  }
+}
 }  // namespace
 }  // namespace hongsim

@@ -1,0 +1,142 @@
+#include "stand/analytic_rotor.h"
+
+#include <cmath>
+#include <complex>
+#include <stdexcept>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+namespace hongsim {
+namespace {
+
+const Eigen::Vector3d kSpinAxis_H(0, 0, 1);  // the hub frame's z (rotor_geometry.h)
+
+Eigen::Matrix3d rotation(const double* quat) {
+  double r[9];
+  mju_quat2Mat(r, quat);
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r);
+}
+
+Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& n) {
+  Eigen::Matrix3d x;
+  x << 0, -n.z(), n.y(), n.z(), 0, -n.x(), -n.y(), n.x(), 0;
+  return x;
+}
+
+// Inertia tensor about the body's centre of mass, in its parent's frame (body frame at qpos0).
+Eigen::Matrix3d inertia_at_com(const mjModel* m, int body, const Eigen::Matrix3d& R_parent_body) {
+  const Eigen::Matrix3d R = R_parent_body * rotation(m->body_iquat + 4 * body);
+  const Eigen::Vector3d I(m->body_inertia[3 * body], m->body_inertia[3 * body + 1], m->body_inertia[3 * body + 2]);
+  return R * I.asDiagonal() * R.transpose();
+}
+
+}  // namespace
+
+AnalyticRotor analytic_rotor_from_model(const mjModel* m, const RotorRef& rotor) {
+  const Eigen::Vector3d spin_axis(m->jnt_axis + 3 * m->dof_jntid[rotor.spin_dof]);
+  if ((spin_axis.cwiseAbs() - kSpinAxis_H).norm() > 1e-9)
+    throw std::runtime_error("analytic rotor: the spin joint's axis must be the hub's z");
+  for (int b = 0; b < m->nbody; ++b)
+    for (const BladeRef& blade : rotor.blades)
+      if (m->body_parentid[b] == blade.body)
+        throw std::runtime_error("analytic rotor: a blade body must be rigid (no child bodies)");
+  AnalyticRotor out;
+  const int hub = rotor.hub_body;
+  const Eigen::Vector3d hub_com(m->body_ipos + 3 * hub);
+  const Eigen::Matrix3d hub_I = inertia_at_com(m, hub, Eigen::Matrix3d::Identity());
+  const Eigen::Vector3d radial = hub_com - hub_com.dot(kSpinAxis_H) * kSpinAxis_H;
+  out.hub_inertia = kSpinAxis_H.dot(hub_I * kSpinAxis_H) + m->body_mass[hub] * radial.squaredNorm() +
+                    m->dof_armature[rotor.spin_dof];
+  for (int i = 0; i < 2; ++i) {
+    const BladeRef& ref = rotor.blades[i];
+    const int b = ref.body;
+    if (m->body_parentid[b] != hub) throw std::runtime_error("analytic rotor: a blade must hang on the hub body");
+    const Eigen::Matrix3d R_HB = rotation(m->body_quat + 4 * b);
+    const Eigen::Vector3d p_HB(m->body_pos + 3 * b);
+    const int joint = m->dof_jntid[ref.hinge_dof];
+    AnalyticBlade& blade = out.blades[i];
+    blade.mass = m->body_mass[b];
+    blade.hinge_H = p_HB + R_HB * Eigen::Vector3d(m->jnt_pos + 3 * joint);
+    blade.axis_H = (R_HB * Eigen::Vector3d(m->jnt_axis + 3 * joint)).normalized();
+    const Eigen::Vector3d c = p_HB + R_HB * Eigen::Vector3d(m->body_ipos + 3 * b) - blade.hinge_H;
+    const Eigen::Matrix3d I_cm = inertia_at_com(m, b, R_HB);
+    blade.first_moment_H = blade.mass * c;
+    // integral r r^T dm about the centre of mass is tr(I)/2 - I; shifted to the hinge point.
+    blade.second_moment_H = 0.5 * I_cm.trace() * Eigen::Matrix3d::Identity() - I_cm + blade.mass * c * c.transpose();
+    blade.damping = m->dof_damping[ref.hinge_dof];
+  }
+  return out;
+}
+
+BladeTerms blade_terms(const AnalyticBlade& b, double angle) {
+  const Eigen::Vector3d& z = kSpinAxis_H;
+  const Eigen::Vector3d& h = b.hinge_H;
+  const Eigen::Vector3d& n = b.axis_H;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, n).toRotationMatrix();
+  const Eigen::Matrix3d N = cross_matrix(n);  // dR/db = N R
+  const Eigen::Vector3d s = R * b.first_moment_H;
+  const Eigen::Matrix3d Q = R * b.second_moment_H * R.transpose();
+  const double trE = b.second_moment_H.trace(), zh = z.dot(h);
+  BladeTerms t;
+  // J_z = integral |z x q|^2 dm, q = h + R r: |q|^2 - (z.q)^2 integrated.
+  t.j_z = b.mass * h.squaredNorm() + 2 * h.dot(s) + trE - b.mass * zh * zh - 2 * zh * z.dot(s) - z.dot(Q * z);
+  const Eigen::Matrix3d dQ = N * Q + Q * N.transpose();
+  const Eigen::Matrix3d ddQ = N * N * Q + 2 * N * Q * N.transpose() + Q * (N * N).transpose();
+  t.dj_z = 2 * h.dot(N * s) - 2 * zh * z.dot(N * s) - z.dot(dQ * z);
+  t.ddj_z = 2 * h.dot(N * N * s) - 2 * zh * z.dot(N * N * s) - z.dot(ddQ * z);
+  // C = integral (z x q).(n x R r) dm = (z.n)(q.R r) - (z.R r)(q.n), integrated.
+  t.coupling = z.dot(n) * (h.dot(s) + trE) - h.dot(n) * z.dot(s) - z.dot(Q * n);
+  t.hinge_inertia = trE - n.dot(b.second_moment_H * n);
+  return t;
+}
+
+AnalyticLagModes analytic_lag_modes(const AnalyticRotor& rotor, double omega) {
+  AnalyticLagModes out{};
+  // Centrifugal equilibrium: dJ_z/db = 0 (Newton from b = 0; J_z has its maximum there for a
+  // stable hinge).
+  BladeTerms t[2];
+  for (int i = 0; i < 2; ++i) {
+    double b = 0;
+    for (int k = 0; k < 50; ++k) {
+      const BladeTerms bt = blade_terms(rotor.blades[i], b);
+      const double step = bt.dj_z / bt.ddj_z;
+      b -= step;
+      if (std::fabs(step) < 1e-14) break;
+    }
+    out.equilibrium_angle[i] = b;
+    t[i] = blade_terms(rotor.blades[i], b);
+  }
+  // M q'' + D q' + K q = 0, q = (phi, b1, b2).
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero(), D = Eigen::Matrix3d::Zero(), K = Eigen::Matrix3d::Zero();
+  M(0, 0) = rotor.hub_inertia + t[0].j_z + t[1].j_z;
+  for (int i = 0; i < 2; ++i) {
+    M(0, 1 + i) = M(1 + i, 0) = t[i].coupling;
+    M(1 + i, 1 + i) = t[i].hinge_inertia;
+    D(1 + i, 1 + i) = rotor.blades[i].damping;
+    K(1 + i, 1 + i) = -0.5 * omega * omega * t[i].ddj_z;
+  }
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(6, 6);
+  A.topRightCorner(3, 3).setIdentity();
+  const Eigen::Matrix3d Minv = M.inverse();
+  A.bottomLeftCorner(3, 3) = -Minv * K;
+  A.bottomRightCorner(3, 3) = -Minv * D;
+  Eigen::EigenSolver<Eigen::MatrixXd> eig(A);
+  for (int k = 0; k < 6; ++k) {
+    const std::complex<double> l = eig.eigenvalues()[k];
+    if (l.imag() <= 0) continue;
+    const Eigen::VectorXcd v = eig.eigenvectors().col(k);
+    const AnalyticLagMode mode{l.imag() / omega, -l.real() / std::abs(l)};
+    // The differential mode leaves the hub still (by the blades' symmetry).
+    if (std::abs(v[0]) > 1e-6 * (std::abs(v[1]) + std::abs(v[2])))
+      out.collective = mode;
+    else
+      out.differential = mode;
+  }
+  const double k1 = K(1, 1), i1 = M(1, 1), c1 = D(1, 1);
+  const double wn = std::sqrt(k1 / i1), zeta = c1 / (2 * std::sqrt(k1 * i1));
+  out.hub_held = {wn * std::sqrt(1 - zeta * zeta) / omega, zeta};
+  return out;
+}
+
+}  // namespace hongsim
