@@ -143,6 +143,18 @@ TEST(StandRegression, InPlaneFlowAtTheTransitionsIncidenceLeavesTheCyclicAlone) 
   EXPECT_LT(hub, 0.2 * inc.k_a * 0.1);
 }
 
+TEST(StandRegression, TheAnalyticModesMatchTheSweepsMechanicsAlone) {
+  const StandSweepResult& r = reduced_sweep();
+  int found = 0;
+  for (const RotorModes& lin : r.modes) {
+    if (lin.with != std::vector<std::string>{"mechanics", "free_hub"}) continue;
+    ++found;
+    EXPECT_REL(r.analytic_modes.collective.per_rev, find_mode(lin, "lag_collective")->per_rev, 0.005);
+    EXPECT_REL(r.analytic_modes.differential.per_rev, find_mode(lin, "lag_differential")->per_rev, 0.005);
+  }
+  EXPECT_EQ(found, 1);
+}
+
 TEST(StandRegression, LagModesConvergeWithDt) {
   // The lead-lag modes must not depend on the physics dt. Measured (dt 1e-4 / 5e-5): collective
   // 1.0692 / 1.0690, differential 0.4418 / 0.4418 per rev: bounds 1 %.

@@ -33,6 +33,10 @@ nlohmann::json stand_json(const StandSweepResult& r) {
                        {"speed_rad_s", lin.speed_rad_s}});
     }
   doc["modes"] = modes;
+  const AnalyticLagModes& a = r.analytic_modes;
+  doc["analytic_modes"] = {{"with", {"mechanics"}},
+                           {"lag_collective_per_rev", a.collective.per_rev}, {"lag_collective_damping", a.collective.damping_ratio},
+                           {"lag_differential_per_rev", a.differential.per_rev}, {"lag_differential_damping", a.differential.damping_ratio}};
   doc["max_thrust_N"] = r.full_throttle.thrust_n;
   const IncidenceResult& inc = r.incidence;
   doc["incidence"] = {{"throttle", inc.throttle},

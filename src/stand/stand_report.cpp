@@ -178,6 +178,10 @@ void write_stand_outputs(const StandSweepResult& r, const StandSweepOptions& o,
     md << "| " << with << " | " << fmt(lin.throttle, 3) << " | " << fmt(lin.speed_rad_s, 1) << " | " << cell(c) << " | "
        << cell(d) << " |\n";
   }
+  const AnalyticLagModes& a = r.analytic_modes;
+  md << "| analytic model, mechanics (docs/hinge_dynamics.md) | - | " << fmt(hover_modes(r).speed_rad_s, 1) << " | "
+     << fmt(a.collective.per_rev, 3) << " | " << fmt(a.collective.damping_ratio, 3) << " | " << fmt(a.differential.per_rev, 3)
+     << " | " << fmt(a.differential.damping_ratio, 3) << " |\n";
   md << "\n";
 
   md << "## The mixer's assumptions, tested\n\n"

@@ -223,6 +223,11 @@ StandSweepResult run_stand_sweep(const StandSweepOptions& o) {
       RotorModesOptions mechanics = smooth;
       mechanics.aerodynamics = mechanics.motor = false;
       r.modes.push_back(rotor_modes(stand_model(o), hover_throttle, r.modes.front().speed_rad_s, mechanics));
+      {
+        ModelPtr m = stand_model(o);
+        r.analytic_modes = analytic_lag_modes(analytic_rotor_from_model(m.get(), find_rotors(m.get()).at(0)),
+                                              r.modes.front().speed_rad_s);
+      }
       RotorModesOptions torque_source = smooth;
       torque_source.motor = false;
       torque_source.drive_torque_n_m = r.modes.front().drive_torque_n_m;

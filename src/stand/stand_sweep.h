@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "stand/analytic_rotor.h"
 #include "stand/rotor_modes.h"
 #include "stand/stand_rig.h"
 
@@ -77,6 +78,8 @@ struct StandSweepResult {
   // friction, which a linearization cannot hold), and at hover the mechanics alone and the
   // hinges with friction.
   std::vector<RotorModes> modes;
+  // The analytic model's mechanics at the hover speed (stand/analytic_rotor.h).
+  AnalyticLagModes analytic_modes;
   StandMeasurement full_throttle;
   std::vector<ThrottleResult> throttles;
   std::vector<ConvergencePoint> convergence;
