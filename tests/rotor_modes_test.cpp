@@ -166,5 +166,26 @@ TEST(AnalyticRotor, MechanicsMatchesTheLinearizedSimulatorOverRotorDesigns) {
     EXPECT_NEAR(a.equilibrium_angle[0], 0, 1e-9) << d.name;
   }
 }
+// The motor's back-EMF as a damper on the hub, k_e^2 / (R + u^2 R_pack), against the simulator's
+// motor (winding inductance, ESC duty, the pack's sag) spinning the rotor in vacuum to its
+// no-load speed. Measured: damping 0.0675 / 0.0677 at u = 0.3, 0.0341 / 0.0337 at 0.56;
+// frequency 1.0469 / 1.0531 and 1.0501 / 1.0557 /rev.
+TEST(AnalyticRotor, MotorBackEmfDampsTheCollectiveModeAsTheSimulatorsMotorDoes) {
+  for (double u : {0.3, 0.56}) {
+    RotorModesOptions vacuum;
+    vacuum.aerodynamics = vacuum.hinge_friction = false;
+    vacuum.settle_s = 3;  // the no-load speed's time constant is 0.1 s
+    const RotorModes sim = rotor_modes(load_model(bundled_model("test_stand.xml")), u, 0, vacuum);
+    ModelPtr m = load_model(bundled_model("test_stand.xml"));
+    AnalyticRotor a = analytic_rotor_from_model(m.get(), find_rotors(m.get()).at(0));
+    a.hub_damping = motor_hub_damping(m.get(), u);
+    const AnalyticLagModes modes = analytic_lag_modes(a, sim.speed_rad_s);
+    const RotorMode* c = find_mode(sim, "lag_collective");
+    ASSERT_TRUE(c) << u;
+    EXPECT_NEAR(modes.collective.damping_ratio, c->damping_ratio, 0.03 * c->damping_ratio) << u;
+    EXPECT_NEAR(modes.collective.per_rev, c->per_rev, 0.01 * c->per_rev) << u;
+  }
+}
+
 }  // namespace
 }  // namespace hongsim

@@ -7,6 +7,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include "sim/params.h"
+
 namespace hongsim {
 namespace {
 
@@ -69,6 +71,11 @@ AnalyticRotor analytic_rotor_from_model(const mjModel* m, const RotorRef& rotor)
   return out;
 }
 
+double motor_hub_damping(const mjModel* m, double u) {
+  const double k_e = 60.0 / (2 * M_PI * param(m, "motor_esc.kv_rpm_per_v"));
+  return k_e * k_e / (param(m, "motor_esc.resistance_ohm") + u * u * param(m, "battery.internal_resistance_ohm"));
+}
+
 BladeTerms blade_terms(const AnalyticBlade& b, double angle) {
   const Eigen::Vector3d& z = kSpinAxis_H;
   const Eigen::Vector3d& h = b.hinge_H;
@@ -110,6 +117,7 @@ AnalyticLagModes analytic_lag_modes(const AnalyticRotor& rotor, double omega) {
   // M q'' + D q' + K q = 0, q = (phi, b1, b2).
   Eigen::Matrix3d M = Eigen::Matrix3d::Zero(), D = Eigen::Matrix3d::Zero(), K = Eigen::Matrix3d::Zero();
   M(0, 0) = rotor.hub_inertia + t[0].j_z + t[1].j_z;
+  D(0, 0) = rotor.hub_damping;
   for (int i = 0; i < 2; ++i) {
     M(0, 1 + i) = M(1 + i, 0) = t[i].coupling;
     M(1 + i, 1 + i) = t[i].hinge_inertia;

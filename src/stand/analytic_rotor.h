@@ -31,11 +31,17 @@ struct AnalyticBlade {
 
 struct AnalyticRotor {
   double hub_inertia;          // about the spin axis: hub body + the spin joint's armature (bell)
+  double hub_damping = 0;      // N m s / rad on the hub's speed (the motor's back-EMF, the drag)
   std::array<AnalyticBlade, 2> blades;
 };
 
 // The rotor's parameters as the model states them (body masses and inertias at qpos0).
 AnalyticRotor analytic_rotor_from_model(const mjModel* m, const RotorRef& rotor);
+
+// The motor's damping of the hub speed at throttle u: back-EMF through the winding and, via the
+// ESC's duty, the pack's resistance, k_e^2 / (R + u^2 R_pack) (the motor's electrical time
+// constant, L / R = 0.25 ms, is short against the lag mode).
+double motor_hub_damping(const mjModel* m, double throttle);
 
 // A blade's inertia about the spin axis, its hub coupling and their derivatives in the hinge
 // angle b (closed form).
