@@ -42,4 +42,9 @@ mkdir -p "$summary"
 rm -rf "$summary/cases" && ln -s "$(cd "$work" && pwd)/cases" "$summary/cases"
 build/hongsim gap-eval --out "$summary" --seeds "${GAP_EVAL_PLAN_SEEDS:-5}" --summary-only --quiet > /dev/null
 for f in gap_eval.json gap_eval.md; do cp "$summary/$f" "$archive/$f"; done
+# The README's table is the campaign's own (between its markers).
+awk -v table="$archive/gap_eval.md" '
+  /<!-- gap-eval table -->/ { print; while ((getline line < table) > 0) print line; skip = 1; next }
+  /<!-- \/gap-eval table -->/ { skip = 0 }
+  !skip' README.md > README.md.tmp && mv README.md.tmp README.md
 exit $status
