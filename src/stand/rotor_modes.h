@@ -30,7 +30,9 @@ struct RotorModesOptions {
 };
 
 struct RotorMode {
-  std::string name;        // lag_collective | lag_differential | hub_speed | motor_current | inflow | other
+  // lag_collective | lag_differential (the oscillatory lag modes) | hinge_stuck (a hinge held by
+  // its dry friction) | lag_overdamped | hub_speed | motor_current | inflow | battery | esc_lag
+  std::string name;
   double per_rev;          // damped frequency over the rotor's speed (0: a real mode)
   double damping_ratio;    // -Re(lambda) / |lambda|
   double time_constant_s;  // 1 / -Re(lambda) (inf for a neutral mode)
