@@ -135,8 +135,13 @@ AnalyticLagModes analytic_lag_modes(const AnalyticRotor& rotor, double omega) {
     if (l.imag() <= 0) continue;
     const Eigen::VectorXcd v = eig.eigenvectors().col(k);
     const AnalyticLagMode mode{l.imag() / omega, -l.real() / std::abs(l)};
-    // The differential mode leaves the hub still (by the blades' symmetry).
-    if (std::abs(v[0]) > 1e-6 * (std::abs(v[1]) + std::abs(v[2])))
+    // Collective: the blades move along the hub-coupling vector (C_1, C_2), so they turn the hub;
+    // differential: across it, the hub still. (By the shape, not the hub's share, which a heavy
+    // hub makes vanish for both.)
+    const Eigen::Vector2d c(t[0].coupling, t[1].coupling);
+    const Eigen::Vector2d along = c.norm() > 0 ? Eigen::Vector2d(c.normalized()) : Eigen::Vector2d(M_SQRT1_2, M_SQRT1_2);
+    const std::complex<double> on = along[0] * v[1] + along[1] * v[2], off = -along[1] * v[1] + along[0] * v[2];
+    if (std::abs(on) >= std::abs(off))
       out.collective = mode;
     else
       out.differential = mode;
