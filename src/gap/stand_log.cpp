@@ -76,12 +76,17 @@ io::FlightLog run_stand_protocol(const StandProtocol& p, const EffectOverlay& ex
     for (long k = 0; k < dwell; ++k) rig.advance(point_of(p.segments.front(), p.gamma0_deg));
   }
   long step = 0;
+  const StandSegment* seg = &p.segments.front();
+  double revolutions = std::floor(rig.rotor_angle_rad() / (2 * M_PI));
   for (long k = 0; k < samples; ++k) {
     double force[3] = {0, 0, 0}, torque[3] = {0, 0, 0};
-    const StandSegment* seg = nullptr;
     for (long j = 0; j < steps_per_sample; ++j, ++step) {
-      // The command for a step is the segment at the step's start.
-      seg = &p.segment_at((static_cast<double>(step) + 1e-6) * dt);
+      // The command for a step is the segment at the step's start (with changes_at_rotor_zero:
+      // once the rotor has passed angle 0 since that time).
+      const StandSegment* due = &p.segment_at((static_cast<double>(step) + 1e-6) * dt);
+      const double turns = std::floor(rig.rotor_angle_rad() / (2 * M_PI));
+      if (due != seg && (!p.changes_at_rotor_zero || turns != revolutions)) seg = due;
+      revolutions = turns;
       rig.advance(point_of(*seg, p.gamma0_deg));
       const StandRig::LoadCellWrench w = rig.load_cell();
       for (int i = 0; i < 3; ++i) { force[i] += w.force_W[i]; torque[i] += w.torque_W[i]; }
