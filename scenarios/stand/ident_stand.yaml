@@ -10,12 +10,11 @@
 # before the next change, so each segment has a transient and a steady part.
 name: ident_stand
 spin_up: 0.6
-# Every change waits for the rotor to pass angle 0. Timed changes meet the rotor at an angle
-# that the speed history decides; the collective lag transient they set off then reaches the
-# load cell in another direction in every model. A motor resistance 0.1 % off moved the moment
-# by 0.025 N m RMS in the first 0.1 s of each segment, 250x the floor; in step with the rotor it
-# moves 0.009, and a second after a change 6e-6 instead of 0.0014 (docs/gap.md, session 10).
-changes_at_rotor_zero: true
+# Changes come at their times (changes_at_rotor_zero: false). Timed changes meet the rotor at an
+# angle the speed history decides, and the collective lag transient they set off reaches the
+# load cell in another direction in every model; changes in step with the rotor remove that, but
+# add the wait's jitter to every step's timing, and over 40 stand cases they fitted no better
+# (docs/gap.md, session 10).
 load_cell_rate_hz: 1000
 segments:
   # Throttle steps without cyclic, down and up. The speed and current transients carry the ESC
