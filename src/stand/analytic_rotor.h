@@ -9,7 +9,8 @@
 //   J_tot phi'' + sum C_i b_i''                 = 0            (free hub; held: phi = 0)
 //   I_n b_i'' + C_i phi'' + c b_i' + K_i b_i     = 0,   K_i = -1/2 Omega^2 J_z''(b_i0).
 // So far: the mechanics (centrifugal stiffness, the skewed hinges, the hub's inertia and the
-// hinges' damping). Aerodynamics, the motor and the 1/rev response (K_a, gamma0) are to come.
+// hinges' damping) and the motor as a damper on the hub (hub_damping, motor_hub_damping).
+// The aerodynamics and the 1/rev response (K_a, gamma0) are to come.
 // Only the model's parameters are read from MuJoCo (masses, inertias, frames, axes, damping).
 #include <array>
 
