@@ -5,9 +5,11 @@
 # per-case data (measured logs, replays, reports) stays in the work directory.
 #   scripts/gap_eval_campaign.sh [gap-eval options...]    e.g. --only stand --seeds 5
 # Results: docs/gap_eval/gap_eval.json and gap_eval.md: every finished case of the full plan,
-# and how many are still to run.
+# and how many are still to run. HONGSIM=path runs another binary (a frozen copy, so that a
+# rebuild of build/ during a campaign of hours does not change its cases halfway).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+hongsim="${HONGSIM:-build/hongsim}"
 archive=docs/gap_eval
 work="${GAP_EVAL_WORK:-out/gap_eval_campaign}"
 mkdir -p "$work/cases" "$archive/cases"
@@ -28,7 +30,7 @@ archive_scores() {
     cp "$f" "$archive/cases/$id/score.json.tmp" && mv "$archive/cases/$id/score.json.tmp" "$archive/cases/$id/score.json"
   done
 }
-build/hongsim gap-eval --out "$work" "$@" &
+"$hongsim" gap-eval --out "$work" "$@" &
 pid=$!
 trap 'kill $pid 2>/dev/null; archive_scores' INT TERM
 while kill -0 $pid 2>/dev/null; do sleep 30; archive_scores; done
@@ -40,7 +42,7 @@ archive_scores
 summary="$work/summary"
 mkdir -p "$summary"
 rm -rf "$summary/cases" && ln -s "$(cd "$work" && pwd)/cases" "$summary/cases"
-build/hongsim gap-eval --out "$summary" --seeds "${GAP_EVAL_PLAN_SEEDS:-5}" --summary-only --quiet > /dev/null
+"$hongsim" gap-eval --out "$summary" --seeds "${GAP_EVAL_PLAN_SEEDS:-5}" --summary-only --quiet > /dev/null
 for f in gap_eval.json gap_eval.md; do cp "$summary/$f" "$archive/$f"; done
 # The README's table is the campaign's own (between its markers).
 awk -v table="$archive/gap_eval.md" '

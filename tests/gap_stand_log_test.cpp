@@ -291,35 +291,47 @@ TEST_F(GapStandLogReader, RejectsBadLogsNamingColumnAndRow) {
 // ---------------------------------------------------------------------------------------------
 // 5. Sensitivity: an encoder delay rotates the moment by omega tau; an ESC lag delays the speed.
 
-// A real stand's log starts at an arbitrary rotor angle. A model started at a record's first
-// logged angle: a record in phase gets no dwell (not a revolution from the LSB's floor) and is
-// matched to its noise; a record that started 1 rad later is matched to within half a physics
-// step; a model started half a revolution off is not matched at all.
-TEST(GapStandLog, ModelStartedAtTheRecordsRotorAngleMatchesIt) {
+// A real stand's log starts at an arbitrary rotor angle, and a model whose speed differs drifts
+// from the record's angle. A replay in phase with the record turns the model's rotor to the
+// record's logged angle at the start and at every change. Without cyclic the spinning rotor is
+// axisymmetric, so a record whose rotor ran 1 rad ahead is matched to its noise once put in
+// phase, and not at all by the timed replay. With cyclic the rotor's state is locked to the
+// law's phase, and a turn off the record's quantised angle (half an LSB) costs a little: the
+// whole protocol replayed in phase with a record of the same model stays within 3x its noise.
+TEST(GapStandLog, ReplayInPhaseWithTheRecordMatchesIt) {
   const StandProtocol p = load_stand_protocol(std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios" / "stand" / "ident_stand.yaml");
+  StandProtocol steps = p;  // the throttle steps without cyclic
+  steps.segments.resize(4);
+  for (const auto& s : steps.segments) ASSERT_EQ(s.amplitude, 0.0);
   const StandNoise nz;
-  const io::FlightLog ideal = run_stand_protocol(p, {}, 5, nullptr);
-  const double natural = ideal.column("rotor_angle").front();
-  const io::FlightLog record = run_stand_protocol(p, {}, 5, &nz);
-  const io::FlightLog late = run_stand_protocol(p, {}, 6, &nz, std::fmod(natural + 1.0, 2 * M_PI));
+  const double lsb = 2 * M_PI / std::ldexp(1.0, nz.encoder_bits);
   auto torque_x_rms = [&](const io::FlightLog& rec, const io::FlightLog& model) {
     const std::vector<double> grid = stand_grid(rec, 50);
     const int tx = stand_channel_index("torque_x");
     return std::sqrt((stand_channel_matrix(rec, grid).col(tx) - stand_channel_matrix(model, grid).col(tx)).array().square().mean());
   };
-  const io::FlightLog in_phase = run_stand_protocol(p, {}, 99, nullptr, record.column("rotor_angle").front());
-  EXPECT_EQ(in_phase.data, ideal.data);  // no dwell
-  const io::FlightLog late_model = run_stand_protocol(p, {}, 99, nullptr, late.column("rotor_angle").front());
-  EXPECT_NEAR(std::remainder(late_model.column("rotor_angle").front() - late.column("rotor_angle").front(), 2 * M_PI), 0.0,
-              0.03 + 2 * M_PI / 4096);  // half a physics step's rotation (552 rad/s x 100 us / 2) and the LSB
-  const io::FlightLog off = run_stand_protocol(p, {}, 99, nullptr, std::fmod(natural + M_PI, 2 * M_PI));
-  const double rms_in_phase = torque_x_rms(record, in_phase), rms_late = torque_x_rms(late, late_model),
-               rms_off = torque_x_rms(record, off);
-  std::printf("[stand phase] torque_x residual: in phase %.3g N m, started 1 rad late and aligned %.3g N m, half a "
-              "revolution off %.3g N m\n", rms_in_phase, rms_late, rms_off);
-  // In phase: the load cell's 2.5e-4 N m over a two-revolution window (~23 samples), ~5e-5.
-  EXPECT_LT(rms_in_phase, 1e-4);
-  EXPECT_GT(rms_off, 20 * rms_in_phase);
+  const io::FlightLog ideal = run_stand_protocol(steps, {}, 5, nullptr);
+  // 1 rad ahead: flown in phase with a log whose angles are 1 rad on (turned once at the start,
+  // by the symmetry not again).
+  io::FlightLog ahead_guide = ideal;
+  ASSERT_EQ(ahead_guide.columns[4], "rotor_angle");
+  for (double& a : ahead_guide.data[4]) a = std::fmod(a + 1.0, 2 * M_PI);
+  const io::FlightLog ahead = run_stand_protocol(steps, {}, 6, &nz, InPhase{&ahead_guide, 0});
+  const io::FlightLog ahead_in_phase = run_stand_protocol(steps, {}, 99, nullptr, InPhase{&ahead, lsb});
+  EXPECT_NEAR(std::remainder(ahead_in_phase.column("rotor_angle")[500] - ahead_guide.column("rotor_angle")[500], 2 * M_PI), 0.0,
+              2 * lsb);
+  const double rms_ahead = torque_x_rms(ahead, ahead_in_phase), rms_timed = torque_x_rms(ahead, ideal);
+
+  const io::FlightLog record = run_stand_protocol(p, {}, 5, &nz);
+  const double rms_noise = torque_x_rms(record, run_stand_protocol(p, {}, 5, nullptr));
+  const double rms_in_phase = torque_x_rms(record, run_stand_protocol(p, {}, 99, nullptr, InPhase{&record, lsb}));
+  std::printf("[stand phase] torque_x residual: throttle steps 1 rad ahead, put in phase %.3g N m, timed %.3g N m; "
+              "the whole protocol in phase with a record of the same model %.3g N m, its noise %.3g N m\n",
+              rms_ahead, rms_timed, rms_in_phase, rms_noise);
+  // The load cell's 2.5e-4 N m over a two-revolution window (~23 samples): ~5e-5.
+  EXPECT_LT(rms_ahead, 1e-4);
+  EXPECT_GT(rms_timed, 20 * rms_ahead);
+  EXPECT_LT(rms_in_phase, 3 * rms_noise);
 }
 
 // changes_at_rotor_zero: each command change comes on the first row after its time at which the

@@ -151,5 +151,33 @@ TEST(SensorsEncoder, ValidateRejectsBadParameters) {
   EXPECT_THROW(o.validate(), std::invalid_argument);
 }
 
+// Encoder::shift: a rotor turned by delta between two updates (a stand replay put in phase with
+// a record) reads, from the next frame on, exactly as an encoder that saw the turned rotor all
+// along, with or without the slow filter's history: the turn is not seen as motion.
+TEST(SensorsEncoder, ShiftIsTheTurnedRotorAllAlong) {
+  for (double delay : {0.0, 1.5e-3}) {
+    EncoderParams p;
+    p.filter_delay_s = delay;
+    Encoder shifted(p), turned(p);
+    const double omega = 552.0, dt = 1e-4, delta = 0.73;
+    EncoderReading a, b;
+    int compared = 0;
+    for (int k = 0; k < 400; ++k) {
+      const double t = k * dt, theta = omega * t;
+      if (k == 137) shifted.shift(delta);
+      const bool ra = shifted.update(k < 137 ? theta : theta + delta, t, a);
+      const bool rb = turned.update(theta + delta, t, b);
+      if (k < 137 + 11) continue;  // a frame (1.1 ms) after the turn
+      ASSERT_EQ(ra, rb) << "delay " << delay << " step " << k;
+      if (ra) {
+        EXPECT_EQ(a.count, b.count) << "delay " << delay << " step " << k;
+        EXPECT_DOUBLE_EQ(a.t_available_s, b.t_available_s);
+        ++compared;
+      }
+    }
+    EXPECT_GT(compared, 20);
+  }
+}
+
 }  // namespace
 }  // namespace hongsim

@@ -19,6 +19,8 @@ class RotorAngleEstimator {
   // Estimated angle (unwrapped-consistent, radians) at time t_s; 0 before any reading.
   double angle_at(double t_s) const;
   double speed_rad_s() const { return speed_rad_s_; }
+  // The rotor was moved by delta_rad between readings (see Encoder::shift).
+  void shift(double delta_rad) { last_angle_ += delta_rad; }
   bool ready() const { return has_speed_; }
 
  private:

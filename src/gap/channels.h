@@ -14,7 +14,8 @@ namespace hongsim::gap {
 
 struct ChannelInfo {
   std::string name, unit;
-  bool angle = false;  // residuals wrap to (-pi, pi]
+  bool angle = false;   // residuals wrap to (-pi, pi]
+  bool coarse = false;  // smooth in the parameters far from the truth: a fit starts on these alone
 };
 const std::vector<ChannelInfo>& residual_channels();
 int channel_index(const std::string& name);  // throws if unknown

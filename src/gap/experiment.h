@@ -6,10 +6,10 @@
 //     record except through its time grid;
 //   - equation error: the model driven along the record's trajectory on its logged commands;
 //   - the stand: the protocol replayed open loop on the model.
-// A model evaluation has a record-independent part (run_model: a re-flight, a stand replay)
-// and a part per record (model_channels: read the run on the record's grid, or drive the model
-// along the record), so one re-flight serves the measured log, the held-out one and the noise
-// floor's records.
+// A model evaluation has a record-independent part (run_model: a re-flight) and a part per
+// record (model_channels: read the run on the record's grid, drive the model along the record,
+// or replay the stand's protocol in phase with the record), so one re-flight serves the
+// measured log, the held-out one and the noise floor's records.
 // Residual = data_channels(record) - model_channels(record), angles wrapped; a NaN on the model
 // side marks a row the model cannot judge (a window in ground contact), and counts as zero.
 #include <cstdint>
@@ -43,7 +43,8 @@ class Experiment {
   virtual Eigen::MatrixXd data_channels(const io::FlightLog& record, const std::vector<double>& grid) const = 0;
 
   // The record-independent part of a model evaluation with `extra` over the nominal model.
-  // Its log (the re-flight, the stand replay) is what plots and metrics show. Throws on divergence.
+  // Its log (the re-flight; empty for the stand) is what metrics show. Throws on divergence, as
+  // model_channels may.
   struct ModelRun {
     EffectOverlay extra;
     std::uint64_t seed = 0;

@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -33,6 +34,9 @@ constexpr int kNullRecords = 3;      // records the nominal model makes for the 
 constexpr double kBlock_s = 1.0;     // bootstrap block and localisation window length
 constexpr int kMaxRefusals = 3;      // entries the fit may refuse before naming stops
 constexpr int kStepIterations = 4;   // Ceres iterations of a stepwise step's fit
+constexpr int kCoarseIterations = 12; // ... of a fit on the coarse channels alone (replays are cheap there)
+constexpr int kMaxRivals = 2;        // further candidates a step may fit besides the linear best
+constexpr double kRivalShare = 0.8;  // ... if each explains this share of the best's, linearly
 constexpr int kScanPoints = 5;       // a scalar entry's range is probed at 6 points (ends included)
 
 // One fitted component of a library entry.
@@ -401,14 +405,22 @@ GapResult run_gap(const GapOptions& o) {
     Eigen::VectorXd r;
     Experiment::ModelRun run;
   } best_run;
-  auto replay_at = [&](const std::vector<int>& use_k, const std::vector<double>& theta, Experiment::ModelRun& run) {
+  // The coarse channels alone (ChannelInfo::coarse): where a fit may start.
+  std::vector<ChannelStats> st_coarse = st;
+  double floor_ss_coarse = 0;
+  for (std::size_t c = 0; c < st.size(); ++c) {
+    st_coarse[c].active = st[c].active && ch[c].coarse;
+    if (st_coarse[c].active) floor_ss_coarse += st[c].n_eff;
+  }
+  auto replay_at = [&](const std::vector<int>& use_k, const std::vector<double>& theta, Experiment::ModelRun& run,
+                       const std::vector<ChannelStats>& stats) {
     const int id = fit_calls++;
     run = ex.run_model(overlay_for(comps, use_k, theta), o.model_seed, work / ("fit" + std::to_string(id)));
-    return Eigen::VectorXd(stack(rows_where(experiment_residual(ch, y_meas, ex.model_channels(run, measured, grid)), train), st));
+    return Eigen::VectorXd(stack(rows_where(experiment_residual(ch, y_meas, ex.model_channels(run, measured, grid)), train), stats));
   };
-  auto evaluate = [&](const std::vector<int>& use_k, const std::vector<double>& theta) {
+  auto evaluate = [&](const std::vector<int>& use_k, const std::vector<double>& theta, const std::vector<ChannelStats>& stats) {
     Experiment::ModelRun run;
-    Eigen::VectorXd r = replay_at(use_k, theta, run);
+    Eigen::VectorXd r = replay_at(use_k, theta, run, stats);
     std::lock_guard<std::mutex> lock(best_run.mutex);
     if (r.squaredNorm() < best_run.cost) {
       best_run.cost = r.squaredNorm();
@@ -425,8 +437,9 @@ GapResult run_gap(const GapOptions& o) {
     Eigen::VectorXd r;
     Experiment::ModelRun run;
   };
+  // `stats` picks the channels fitted (st: all of them; st_coarse).
   auto fit_some = [&](const std::vector<int>& use_k, std::vector<double> theta, const std::vector<int>& free,
-                      const std::vector<double>& start, int max_iterations) {
+                      const std::vector<double>& start, int max_iterations, const std::vector<ChannelStats>& stats) {
     FitProblem fp;
     for (std::size_t j = 0; j < free.size(); ++j) {
       const Component& c = comps[use_k[free[j]]];
@@ -440,7 +453,7 @@ GapResult run_gap(const GapOptions& o) {
       for (std::size_t j = 0; j < free.size(); ++j) t[free[j]] = x[j];
       return t;
     };
-    fp.residual = [&, use_k, full](const std::vector<double>& x) { return evaluate(use_k, full(x)); };
+    fp.residual = [&, use_k, full](const std::vector<double>& x) { return evaluate(use_k, full(x), stats); };
     fp.kappa = kappa;
     fp.floor_ss = floor_ss;
     fp.threads = o.threads;
@@ -460,10 +473,25 @@ GapResult run_gap(const GapOptions& o) {
       out.r = best_run.r;
       out.run = std::move(best_run.run);
     } else {  // the solver ended elsewhere than its best replay (a bound, a failed step)
-      out.r = replay_at(use_k, out.fit.theta, out.run);
+      out.r = replay_at(use_k, out.fit.theta, out.run, stats);
       ++fit_replays;
     }
     return out;
+  };
+  // A start for the fit of `free` from `start`: first on the coarse channels alone, where the
+  // experiment has them. On the stand the in-plane channels carry the lead-lag transients, and
+  // their residual is a narrow valley around the truth on a plateau (a pack resistance 12 % off:
+  // the moment's residual 0.034 N m, 4 % off: 0.005, 15 % off: 0.04), on which a fit from a scan
+  // point does not move; the revolution means of thrust, speed and the electrics are smooth. The
+  // coarse fit's end is taken if it removed half of those channels' excess.
+  auto coarse_start = [&](const std::vector<int>& use_k, const std::vector<double>& theta, const std::vector<int>& free,
+                          std::vector<double> start) {
+    if (floor_ss_coarse <= 0) return start;
+    const Fitted coarse = fit_some(use_k, theta, free, start, kCoarseIterations, st_coarse);
+    const double excess = 2 * coarse.fit.cost_start - floor_ss_coarse;
+    if (excess > floor_ss_coarse && 2 * (coarse.fit.cost_start - coarse.fit.cost_final) > 0.5 * excess)
+      for (std::size_t j = 0; j < free.size(); ++j) start[j] = coarse.fit.theta[free[j]];
+    return start;
   };
   GapResult result;
   std::vector<SelectionStep> steps_taken;
@@ -481,63 +509,95 @@ GapResult run_gap(const GapOptions& o) {
     sp.r = r_now;
     const SelectionStep step = next_entry(sp, chosen, o.selection);
     if (step.entry < 0) break;
-    auto chosen_next = chosen;
-    chosen_next.push_back(step.entry);
-    const Eigen::VectorXd lin = linear_estimate(sp, chosen_next);
-    // Each step fits only the new entry, the named ones held where their fits left them: a
-    // refusal costs one small fit, not a joint one. The joint fit comes once, at the end.
-    std::vector<int> use_next = use, free;
-    std::vector<double> theta_next = theta_fit, start;
-    for (int k : sp.groups[step.entry]) {
-      const Component& c = comps[k];
-      double s = c.baseline + lin[k];
-      // A scanned entry new to the model: the scan has seen the cost, the secant only guesses
-      // it. Where the best scan point explains the residual better than the nominal model, a
-      // secant more than one scan spacing from it is not trusted and the fit starts at that
-      // point: a delay's cost is rugged enough (stand: 577 / 3997 / 36 / 2374 x the floor at
-      // 0 / 0.5 / 1.0 / 1.5 ms) for a secant to start the fit in another basin, while near the
-      // best point the secant beats the grid.
-      const int best = chosen_probe[k];
-      if (scanned[k] && best >= 0 && probe_cost[best] < ms0) {
-        const double spacing = (c.hi - c.lo) / kScanPoints;
-        if (std::fabs(s - probes[best].value) > spacing) s = probes[best].value;
+    // Rivals: entries the linear step ranks nearly as high (kRivalShare of the best's share).
+    // Where sensitivities are alike (a battery's and a winding's resistance both sag the
+    // speed), the linear picture cannot tell them apart reliably from far off the truth; a
+    // short fit of each can, by what it leaves.
+    std::vector<SelectionStep> candidates{step};
+    {
+      SelectionProblem without = sp;
+      for (int n = 0; n < kMaxRivals; ++n) {
+        for (const auto& cnd : candidates) without.groups[cnd.entry].clear();
+        const SelectionStep rival = next_entry(without, chosen, o.selection);
+        if (rival.entry < 0 || rival.explained < kRivalShare * step.explained) break;
+        candidates.push_back(rival);
       }
-      free.push_back(static_cast<int>(use_next.size()));
-      use_next.push_back(k);
-      theta_next.push_back(c.baseline);
-      start.push_back(s);
     }
-    if (!o.quiet)
-      std::fprintf(stderr, "hongsim gap: step %zu tries %s; fitting %zu parameter(s) with the simulator in the loop\n",
-                   chosen_next.size(), lib.entries[step.entry].name.c_str(), free.size());
-    // A step's fit decides naming: a few iterations tell an entry that explains the residual
-    // from one that does not (a refused 3-component fit used to cost up to 40 replays); the
-    // joint fit below finishes the job.
-    Fitted trial = fit_some(use_next, theta_next, free, start, std::min(o.max_iterations, kStepIterations));
-    // The linear step only predicts; the simulator decides. An entry whose bounded, nonlinear
-    // fit does not remove min_share of the first residual's excess is refused and not tried again.
-    const double removed = (r_now.squaredNorm() - trial.r.squaredNorm()) / std::max(sp.reference_excess, 1e-300);
-    if (!o.quiet) {
-      std::fprintf(stderr, "hongsim gap: %s's fit removes %.1f %% of the excess (", lib.entries[step.entry].name.c_str(), 100 * removed);
-      for (std::size_t j = 0; j < free.size(); ++j)
-        std::fprintf(stderr, "%s%s %.4g -> %.4g", j ? ", " : "", comps[use_next[free[j]]].label().c_str(),
-                     std::clamp(start[j], comps[use_next[free[j]]].lo, comps[use_next[free[j]]].hi), trial.fit.theta[free[j]]);
-      std::fprintf(stderr, ")\n");
+    struct Trial {
+      SelectionStep step;
+      std::vector<int> use;
+      Fitted fitted;
+      double removed;
+    };
+    std::optional<Trial> best;
+    for (const SelectionStep& cnd : candidates) {
+      auto chosen_next = chosen;
+      chosen_next.push_back(cnd.entry);
+      const Eigen::VectorXd lin = linear_estimate(sp, chosen_next);
+      // Each step fits only the new entry, the named ones held where their fits left them: a
+      // refusal costs one small fit, not a joint one. The joint fit comes once, at the end.
+      std::vector<int> use_next = use, free;
+      std::vector<double> theta_next = theta_fit, start;
+      for (int k : sp.groups[cnd.entry]) {
+        const Component& c = comps[k];
+        double s = c.baseline + lin[k];
+        // A scanned entry new to the model: the scan has seen the cost, the secant only guesses
+        // it. Where the best scan point explains the residual better than the nominal model, a
+        // secant more than one scan spacing from it is not trusted and the fit starts at that
+        // point: a delay's cost is rugged enough (stand: 577 / 3997 / 36 / 2374 x the floor at
+        // 0 / 0.5 / 1.0 / 1.5 ms) for a secant to start the fit in another basin, while near the
+        // best point the secant beats the grid.
+        const int best_probe = chosen_probe[k];
+        if (scanned[k] && best_probe >= 0 && probe_cost[best_probe] < ms0) {
+          const double spacing = (c.hi - c.lo) / kScanPoints;
+          if (std::fabs(s - probes[best_probe].value) > spacing) s = probes[best_probe].value;
+        }
+        free.push_back(static_cast<int>(use_next.size()));
+        use_next.push_back(k);
+        theta_next.push_back(c.baseline);
+        start.push_back(s);
+      }
+      if (!o.quiet)
+        std::fprintf(stderr, "hongsim gap: step %zu tries %s; fitting %zu parameter(s) with the simulator in the loop\n",
+                     chosen_next.size(), lib.entries[cnd.entry].name.c_str(), free.size());
+      // A step's fit decides naming: a few iterations tell an entry that explains the residual
+      // from one that does not (a refused 3-component fit used to cost up to 40 replays); the
+      // joint fit below finishes the job.
+      start = coarse_start(use_next, theta_next, free, start);
+      Fitted trial = fit_some(use_next, theta_next, free, start, std::min(o.max_iterations, kStepIterations), st);
+      // The linear step only predicts; the simulator decides. An entry whose bounded, nonlinear
+      // fit does not remove min_share of the first residual's excess is refused and not tried again.
+      const double removed = (r_now.squaredNorm() - trial.r.squaredNorm()) / std::max(sp.reference_excess, 1e-300);
+      if (!o.quiet) {
+        std::fprintf(stderr, "hongsim gap: %s's fit removes %.1f %% of the excess (", lib.entries[cnd.entry].name.c_str(), 100 * removed);
+        for (std::size_t j = 0; j < free.size(); ++j)
+          std::fprintf(stderr, "%s%s %.4g -> %.4g", j ? ", " : "", comps[use_next[free[j]]].label().c_str(),
+                       std::clamp(start[j], comps[use_next[free[j]]].lo, comps[use_next[free[j]]].hi), trial.fit.theta[free[j]]);
+        std::fprintf(stderr, ")\n");
+      }
+      if (removed < o.selection.min_share) {
+        rejected.push_back(lib.entries[cnd.entry].name);
+        sp.groups[cnd.entry].clear();
+        continue;
+      }
+      if (!best || removed > best->removed) best = Trial{cnd, use_next, std::move(trial), removed};
     }
-    if (removed < o.selection.min_share) {
-      rejected.push_back(lib.entries[step.entry].name);
-      sp.groups[step.entry].clear();
+    if (!best) {
       // Three refusals say the linear picture has stopped describing this residual.
       if (static_cast<int>(rejected.size()) >= kMaxRefusals) break;
       continue;
     }
-    steps_taken.push_back(step);
-    chosen = chosen_next;
-    use = use_next;
-    fit = trial.fit;
-    theta_fit = trial.fit.theta;
-    r_now = trial.r;
-    fitted_run = std::move(trial.run);
+    if (candidates.size() > 1 && !o.quiet)
+      std::fprintf(stderr, "hongsim gap: of %zu close candidates, %s's fit removes the most\n", candidates.size(),
+                   lib.entries[best->step.entry].name.c_str());
+    // The step's statistics are the linear ones of the entry the simulator chose.
+    steps_taken.push_back(best->step);
+    chosen.push_back(best->step.entry);
+    use = best->use;
+    fit = best->fitted.fit;
+    theta_fit = best->fitted.fit.theta;
+    r_now = best->fitted.r;
+    fitted_run = std::move(best->fitted.run);
   }
   // The joint fit of everything named, to convergence (one entry whose step fit converged: that
   // fit was the joint one).
@@ -545,7 +605,7 @@ GapResult run_gap(const GapOptions& o) {
     std::vector<int> all(use.size());
     std::iota(all.begin(), all.end(), 0);
     if (!o.quiet) std::fprintf(stderr, "hongsim gap: fitting the %zu named entr%s to convergence\n", chosen.size(), chosen.size() > 1 ? "ies together" : "y");
-    Fitted joint = fit_some(use, theta_fit, all, theta_fit, o.max_iterations);
+    Fitted joint = fit_some(use, theta_fit, all, theta_fit, o.max_iterations, st);
     if (joint.r.squaredNorm() <= r_now.squaredNorm()) {
       fit = joint.fit;
       theta_fit = joint.fit.theta;

@@ -70,12 +70,15 @@ std::vector<Window> windows(const io::FlightLog& log, const std::vector<double>&
 }  // namespace
 
 const std::vector<ChannelInfo>& stand_channels() {
+  // Coarse: the revolution means of thrust, speed and the electrics, which do not depend on the
+  // rotor's phase. The in-plane channels carry the lead-lag transients, and so does the shaft
+  // torque (the collective lag mode is the blades swinging against the hub).
   static const std::vector<ChannelInfo> channels = {
-      {"force_x", "N"},          {"force_y", "N"},          {"force_z", "N"},
+      {"force_x", "N"},          {"force_y", "N"},          {"force_z", "N", false, true},
       {"torque_x", "N m"},       {"torque_y", "N m"},       {"torque_z", "N m"},
       {"moment_along_command", "N m"}, {"moment_across_command", "N m"},
       {"vib_force_inplane", "N"},
-      {"rotor_speed", "rad/s"},  {"battery_v", "V"},        {"battery_a", "A"},
+      {"rotor_speed", "rad/s", false, true}, {"battery_v", "V", false, true}, {"battery_a", "A", false, true},
   };
   return channels;
 }

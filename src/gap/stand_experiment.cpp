@@ -2,6 +2,8 @@
 
 #include "gap/stand_channels.h"
 
+#include <cmath>
+
 namespace hongsim::gap {
 
 StandExperiment::StandExperiment(StandProtocol protocol, StandNoise noise)
@@ -30,13 +32,17 @@ Eigen::MatrixXd StandExperiment::data_channels(const io::FlightLog& record, cons
 
 Experiment::ModelRun StandExperiment::run_model(const EffectOverlay& extra, std::uint64_t seed,
                                                 const std::filesystem::path&) const {
-  // The stand's physics has no noise of its own: the model's prediction is the ideal record.
-  return {extra, seed, run_stand_protocol(protocol_, extra, seed, nullptr)};
+  // The replay belongs to a record (model_channels puts it in phase with that record), so a run
+  // only carries the model; its log stays empty (a protocol has no metrics to show).
+  return {extra, seed, {}};
 }
 
-Eigen::MatrixXd StandExperiment::model_channels(const ModelRun& run, const io::FlightLog&,
+Eigen::MatrixXd StandExperiment::model_channels(const ModelRun& run, const io::FlightLog& record,
                                                 const std::vector<double>& grid) const {
-  return stand_channel_matrix(run.log, grid);
+  // The stand's physics has no noise of its own: the model's prediction is the ideal record,
+  // its rotor turned to the record's angle at every command change (gap/stand_log.h, InPhase).
+  const double lsb = 2 * M_PI / std::ldexp(1.0, noise_.encoder_bits);
+  return stand_channel_matrix(run_stand_protocol(protocol_, run.extra, run.seed, nullptr, InPhase{&record, lsb}), grid);
 }
 
 io::FlightLog StandExperiment::simulate(const EffectOverlay& extra, std::uint64_t seed,

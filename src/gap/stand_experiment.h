@@ -1,9 +1,10 @@
 #pragma once
 // The test stand as a gap experiment (gap/experiment.h): a measured stand log
 // (gap/stand_log.h) against the protocol that produced it. The stand runs open loop, so the
-// model's side is the protocol replayed on the model, noise-free, and compared in windowed
-// load-cell channels (gap/stand_channels.h); the floor's records are the same replay with the
-// load cell's and the encoder's noise.
+// model's side is the protocol replayed on the model, noise-free, its rotor put at the
+// record's logged angle at every command change, and compared in windowed load-cell channels
+// (gap/stand_channels.h); the floor's records are the model's own runs with the load cell's and
+// the encoder's noise.
 #include "gap/experiment.h"
 #include "gap/stand_log.h"
 #include "gap/stand_protocol.h"

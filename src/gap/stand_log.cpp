@@ -1,5 +1,6 @@
 #include "gap/stand_log.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <random>
@@ -31,7 +32,7 @@ const std::vector<std::string>& stand_log_columns() {
 }
 
 io::FlightLog run_stand_protocol(const StandProtocol& p, const EffectOverlay& extra, std::uint64_t seed,
-                                 const StandNoise* noise, std::optional<double> first_rotor_angle) {
+                                 const StandNoise* noise, InPhase in_phase) {
   if (p.segments.empty()) throw std::runtime_error(p.file.string() + ": the protocol has no segments");
   ModelPtr model = load_model(p.model);
   for (const auto& ov : p.overlays) apply_overlay_file(model.get(), ov);
@@ -64,17 +65,20 @@ io::FlightLog run_stand_protocol(const StandProtocol& p, const EffectOverlay& ex
   auto& col = log.data;
 
   rig.begin(point_of(p.segments.front(), p.gamma0_deg));
-  if (first_rotor_angle) {
-    // A dwell on the first segment brings the first row's angle to the record's: the row is
-    // logged one sample later, the rotor turning omega meanwhile. Wrapped so that a record
-    // already in phase (up to its LSB's floor and half a step) gets no dwell, not a revolution.
-    const double omega = std::max(rig.rotor_speed_rad_s(), 1.0), half_step = 0.5 * omega * dt;
-    const double sample_s = steps_per_sample * dt;
-    double turn = std::remainder(*first_rotor_angle - rig.rotor_angle_rad() - omega * sample_s - M_PI, 2 * M_PI) + M_PI;
-    if (turn > 2 * M_PI - half_step - 2 * M_PI / 4096) turn = 0;  // 4096: the AS5600's 12 bits
-    const long dwell = std::lround(turn / omega / dt);
-    for (long k = 0; k < dwell; ++k) rig.advance(point_of(p.segments.front(), p.gamma0_deg));
+  // The record's rotor angle at time T: its row at or before T, carried on at that row's speed.
+  std::vector<double> record_t, record_angle, record_speed;
+  if (in_phase.record) {
+    record_t = in_phase.record->column("t");
+    record_angle = in_phase.record->column("rotor_angle");
+    record_speed = in_phase.record->column("rotor_speed");
   }
+  auto put_in_phase = [&](double T) {
+    const auto it = std::upper_bound(record_t.begin(), record_t.end(), T + 1e-9);
+    const std::size_t r = it == record_t.begin() ? 0 : static_cast<std::size_t>(it - record_t.begin()) - 1;
+    const double target = record_angle[r] + 0.5 * in_phase.record_angle_lsb_rad + record_speed[r] * (T - record_t[r]);
+    rig.shift_rotor_angle(std::remainder(target - rig.rotor_angle_rad(), 2 * M_PI));
+  };
+  if (in_phase.record) put_in_phase(0.0);
   long step = 0;
   const StandSegment* seg = &p.segments.front();
   double revolutions = std::floor(rig.rotor_angle_rad() / (2 * M_PI));
@@ -85,8 +89,11 @@ io::FlightLog run_stand_protocol(const StandProtocol& p, const EffectOverlay& ex
       // once the rotor has passed angle 0 since that time).
       const StandSegment* due = &p.segment_at((static_cast<double>(step) + 1e-6) * dt);
       const double turns = std::floor(rig.rotor_angle_rad() / (2 * M_PI));
-      if (due != seg && (!p.changes_at_rotor_zero || turns != revolutions)) seg = due;
-      revolutions = turns;
+      if (due != seg && (!p.changes_at_rotor_zero || turns != revolutions)) {
+        seg = due;
+        if (in_phase.record) put_in_phase(static_cast<double>(step) * dt);
+      }
+      revolutions = std::floor(rig.rotor_angle_rad() / (2 * M_PI));
       rig.advance(point_of(*seg, p.gamma0_deg));
       const StandRig::LoadCellWrench w = rig.load_cell();
       for (int i = 0; i < 3; ++i) { force[i] += w.force_W[i]; torque[i] += w.torque_W[i]; }

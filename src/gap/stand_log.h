@@ -52,14 +52,19 @@ struct StandNoise {
 // `extra` merged over them) and returns the log at the load-cell rate. noise == nullptr: the
 // ideal record (true rotor angle, the firmware's noise-free speed estimate, noise-free wrench
 // and battery); else measured with that noise, drawn from `seed`.
-// With `first_rotor_angle`, the log starts after a dwell on the first segment that brings the
-// first row's rotor angle to that value (a model replaying a record that started at another
-// angle; to half a physics step's rotation); else right after the spin-up, so every run of a
-// protocol starts at the same angle (docs/gap.md, session 9: the stand's response is sensitive
-// to the start angle beyond what half a step of alignment removes). Throws if the load-cell
-// rate does not divide the physics rate.
+// With `in_phase_with` (a record of the same protocol), the model's rotor is turned to the
+// record's logged angle at the start and at every command change (StandRig::shift_rotor_angle):
+// the lead-lag transient a change sets off depends on the rotor's angle at that instant, and a
+// model whose speed differs by 0.1 % drifts by radians from the record over a protocol. The
+// record's angle is the encoder's floor-quantised count; half an LSB (`record_angle_lsb_rad`)
+// is added back. Else every run of a protocol starts at the same angle, right after the
+// spin-up. Throws if the load-cell rate does not divide the physics rate.
+struct InPhase {
+  const io::FlightLog* record = nullptr;
+  double record_angle_lsb_rad = 0;
+};
 io::FlightLog run_stand_protocol(const StandProtocol& protocol, const EffectOverlay& extra, std::uint64_t seed,
-                                 const StandNoise* noise, std::optional<double> first_rotor_angle = std::nullopt);
+                                 const StandNoise* noise, InPhase in_phase = {});
 
 // Writes a log with stand_log_columns() (atomically: a complete file or none).
 void write_stand_log(const std::filesystem::path& path, const io::FlightLog& log);

@@ -137,6 +137,7 @@ bool Encoder::update(double true_angle_rad, double t_s, EncoderReading& out) {
       ready = true;
     } else {
       pending_reading_ = r;
+      pending_angle_rad_ = angle_rad;
       pending_ = true;
     }
   }
@@ -145,6 +146,17 @@ bool Encoder::update(double true_angle_rad, double t_s, EncoderReading& out) {
   prev_angle_rad_ = true_angle_rad;
   prev_t_s_ = t_s;
   return ready;
+}
+
+void Encoder::shift(double delta_rad) {
+  prev_angle_rad_ += delta_rad;
+  for (int n = 0; n < hist_count_; ++n) hist_angle_[n] += delta_rad;
+  if (pending_) {
+    pending_angle_rad_ += delta_rad;
+    pending_reading_.count = quantise(pending_angle_rad_);
+    pending_reading_.angle_rad = pending_reading_.count * (kTwoPi / counts_per_rev_);
+    pending_reading_.t_available_s = pending_reading_.t_sample_s + latency_s(pending_reading_.count);
+  }
 }
 
 }  // namespace hongsim

@@ -57,6 +57,11 @@ class Encoder {
   // call the rotor is taken to have rested at its first angle.
   bool update(double true_angle_rad, double t_s, EncoderReading& out);
 
+  // The rotor's angle was moved by delta_rad between two update() calls (a replay putting the
+  // model's rotor in phase with a record): the angles remembered and a reading still in flight
+  // move with it, so the shift is not seen as motion.
+  void shift(double delta_rad);
+
   const EncoderParams& params() const { return params_; }
   static constexpr int kHistory = 256;  // angles kept for the filter delay (2.5 ms at dt >= 10 us)
 
@@ -73,6 +78,7 @@ class Encoder {
   double prev_t_s_ = 0.0;
   bool pending_ = false;
   EncoderReading pending_reading_{};
+  double pending_angle_rad_ = 0.0;  // the pending reading's angle before quantisation
   // Filter-delay history (used only when filter_delay_s > 0): a ring of (t, angle).
   std::array<double, kHistory> hist_t_{}, hist_angle_{};
   int hist_newest_ = -1, hist_count_ = 0;

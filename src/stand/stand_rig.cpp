@@ -110,6 +110,12 @@ StandRig::LoadCellWrench StandRig::load_cell() const {
   return w;
 }
 
+void StandRig::shift_rotor_angle(double delta_rad) {
+  sim_.data()->qpos[rotor_.spin_qpos] += rotor_.spin_sign * delta_rad;
+  encoder_.shift(delta_rad);
+  estimator_.shift(delta_rad);
+}
+
 double StandRig::rotor_speed_rad_s() const { return rotor_.spin_sign * sim_.data()->qvel[rotor_.spin_dof]; }
 
 StandMeasurement StandRig::measure(const StandPoint& p) {

@@ -61,6 +61,11 @@ class StandRig {
   // reads it once tared at rest: world (= load-cell) axes, the moment about the load-cell site.
   struct LoadCellWrench { double force_W[3], torque_W[3]; };
   LoadCellWrench load_cell() const;
+  // Turns the rotor (hub and blades) by delta_rad about its axis between two advance() calls,
+  // speeds unchanged, the encoder and the law's estimate with it: how a replay puts the model's
+  // rotor at a record's angle. The spinning rotor on the stand is axisymmetric, so nothing else
+  // changes; the next step's kinematics follow from qpos.
+  void shift_rotor_angle(double delta_rad);
   double rotor_angle_rad() const { return rotor_angle(); }  // true angle of blade 1, unwrapped
   double rotor_speed_rad_s() const;                         // true, positive in the spin direction
   double estimated_speed_rad_s() const { return estimator_.speed_rad_s(); }  // the law's, from the encoder
