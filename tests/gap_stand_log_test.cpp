@@ -334,39 +334,6 @@ TEST(GapStandLog, ReplayInPhaseWithTheRecordMatchesIt) {
   EXPECT_LT(rms_in_phase, 3 * rms_noise);
 }
 
-// changes_at_rotor_zero: each command change comes on the first row after its time at which the
-// rotor has passed angle 0, so the lag transient it sets off starts at the same rotor angle in a
-// record and in a model whose speed history differs. A motor resistance 0.1 % off then moves the
-// moment a second after a change by 6e-6 N m instead of 1.4e-3 (docs/gap.md, session 10).
-TEST(GapStandLog, ChangesAtRotorZeroComeAsTheRotorPassesZero) {
-  ScratchDir dir("stand_rotor_zero");
-  const std::string segments = "segments:\n  - {duration: 0.2, throttle: 0.56}\n  - {duration: 0.2, throttle: 0.56, amplitude: 0.05}\n"
-                               "  - {duration: 0.2, throttle: 0.45}\n";
-  const StandProtocol timed = protocol_from(dir, "timed", "spin_up: 0.6\n" + segments);
-  const StandProtocol synced = protocol_from(dir, "synced", "spin_up: 0.6\nchanges_at_rotor_zero: true\n" + segments);
-  EXPECT_FALSE(timed.changes_at_rotor_zero);
-  ASSERT_TRUE(synced.changes_at_rotor_zero);
-  for (const StandProtocol* p : {&timed, &synced}) {
-    const io::FlightLog log = run_stand_protocol(*p, {}, 1, nullptr);
-    const auto &t = log.column("t"), &c = log.column("C"), &a = log.column("A"), &angle = log.column("rotor_angle");
-    int changes = 0;
-    for (std::size_t k = 1; k < t.size(); ++k) {
-      if (c[k] == c[k - 1] && a[k] == a[k - 1]) continue;
-      ++changes;
-      const double due = k < t.size() / 2 ? 0.2 : 0.4;
-      if (p == &timed) {
-        EXPECT_NEAR(t[k - 1], due, 1.5e-3) << k;  // the row that ends just after the change
-      } else {
-        EXPECT_GE(t[k - 1], due - 1.5e-3) << k;
-        EXPECT_LT(t[k - 1], due + 2 * M_PI / 400 + 2e-3) << k;  // within a revolution (> 400 rad/s)
-        // The rotor passed 0 during the row with the new command (its angle wrapped).
-        EXPECT_LT(angle[k], angle[k - 1] + 1e-9) << k;
-      }
-    }
-    EXPECT_EQ(changes, 2);
-  }
-}
-
 TEST(GapStandLog, EncoderDelayRotatesTheMomentByOmegaTau) {
   ScratchDir dir("stand_encoder_delay");
   const StandProtocol p = protocol_from(dir, "cyclic", "spin_up: 0.6\nsegments:\n  - {duration: 0.6, throttle: 0.56, amplitude: 0.08, phase_deg: 0}\n");

@@ -10,11 +10,9 @@
 # before the next change, so each segment has a transient and a steady part.
 name: ident_stand
 spin_up: 0.6
-# Changes come at their times (changes_at_rotor_zero: false). Timed changes meet the rotor at an
-# angle the speed history decides, and the collective lag transient they set off reaches the
-# load cell in another direction in every model; changes in step with the rotor remove that, but
-# add the wait's jitter to every step's timing, and over 40 stand cases they fitted no better
-# (docs/gap.md, session 10).
+# Changes come at their times. The lead-lag transient a change sets off depends on the rotor's
+# angle at that instant; `hongsim gap` replays the protocol with the model's rotor turned to the
+# angle the record logged at each change (gap/stand_log.h, docs/gap.md session 11).
 load_cell_rate_hz: 1000
 segments:
   # Throttle steps without cyclic, down and up. The speed and current transients carry the ESC

@@ -81,19 +81,15 @@ io::FlightLog run_stand_protocol(const StandProtocol& p, const EffectOverlay& ex
   if (in_phase.record) put_in_phase(0.0);
   long step = 0;
   const StandSegment* seg = &p.segments.front();
-  double revolutions = std::floor(rig.rotor_angle_rad() / (2 * M_PI));
   for (long k = 0; k < samples; ++k) {
     double force[3] = {0, 0, 0}, torque[3] = {0, 0, 0};
     for (long j = 0; j < steps_per_sample; ++j, ++step) {
-      // The command for a step is the segment at the step's start (with changes_at_rotor_zero:
-      // once the rotor has passed angle 0 since that time).
+      // The command for a step is the segment at the step's start.
       const StandSegment* due = &p.segment_at((static_cast<double>(step) + 1e-6) * dt);
-      const double turns = std::floor(rig.rotor_angle_rad() / (2 * M_PI));
-      if (due != seg && (!p.changes_at_rotor_zero || turns != revolutions)) {
+      if (due != seg) {
         seg = due;
         if (in_phase.record) put_in_phase(static_cast<double>(step) * dt);
       }
-      revolutions = std::floor(rig.rotor_angle_rad() / (2 * M_PI));
       rig.advance(point_of(*seg, p.gamma0_deg));
       const StandRig::LoadCellWrench w = rig.load_cell();
       for (int i = 0; i < 3; ++i) { force[i] += w.force_W[i]; torque[i] += w.torque_W[i]; }

@@ -85,7 +85,6 @@ StandProtocol load_stand_protocol(const std::filesystem::path& file, const std::
   const bool gamma0_given = r.has("gamma0_deg");
   p.gamma0_deg = r.number("gamma0_deg", 0, -180, 180);
   p.use_encoder = r.flag("use_encoder", p.use_encoder);
-  p.changes_at_rotor_zero = r.flag("changes_at_rotor_zero", p.changes_at_rotor_zero);
   p.seed = static_cast<std::uint64_t>(r.number("seed", 1, 0, 1e15));
 
   if (!r.has("segments")) r.fail(root, "key 'segments' is missing (a protocol flies at least one segment)");

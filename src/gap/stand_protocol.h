@@ -36,10 +36,6 @@ struct StandProtocol {
   double load_cell_rate_hz = 1000;              // the log's rate
   double gamma0_deg = 0;                        // lag compensation of the stand's law (default: the mixer's)
   bool use_encoder = true;                      // false: the law sees the true rotor angle
-  // Each command change waits for the rotor to pass angle 0 after its time (as firmware that
-  // switches on the encoder's index would): the lead-lag transient a change sets off then
-  // starts at the same rotor angle in the record and in any model.
-  bool changes_at_rotor_zero = false;
   std::uint64_t seed = 1;
 
   double duration_s() const;  // sum of the segments
