@@ -13,6 +13,7 @@
 #include "physics/blade_element_rotor.h"
 #include "sim/model.h"
 #include "stand/stand_rig.h"
+#include "stand/rotor_design.h"
 #include "stand/stand_sweep.h"
 
 namespace hongsim {

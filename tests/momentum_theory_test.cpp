@@ -42,6 +42,7 @@
 #include "sim/model.h"
 #include "sim/params.h"
 #include "sim/simulation.h"
+#include "stand/rotor_design.h"
 #include "stand/stand_sweep.h"
 
 namespace hongsim {

@@ -15,6 +15,7 @@
 #include "sim/simulation.h"
 #include "stand/analytic_rotor.h"
 #include "stand/rotor_modes.h"
+#include "stand/rotor_design.h"
 #include "stand/stand_sweep.h"
 
 namespace hongsim {
@@ -122,31 +123,20 @@ TEST(RotorModes, CollectiveModeFallsTowardsTheCentrifugalOneAsTheHubGetsHeavier)
 
 struct Design {
   const char* name;
-  double blade_mass_scale = 1, armature_scale = 1, skew_deg = 45, hinge_offset_m = 0.018, damping_scale = 1;
+  RotorDesign design;
 };
 
 ModelPtr design_model(const Design& d) {
   ModelPtr m = load_model(bundled_model("test_stand.xml"));
-  mjModel* mm = m.get();
-  const RotorRef r = find_rotors(mm).at(0);
-  for (const BladeRef& b : r.blades) {
-    mm->body_mass[b.body] *= d.blade_mass_scale;
-    for (int i = 0; i < 3; ++i) mm->body_inertia[3 * b.body + i] *= d.blade_mass_scale;
-    mm->body_pos[3 * b.body] = std::copysign(d.hinge_offset_m, mm->body_pos[3 * b.body]);
-    mm->dof_damping[b.hinge_dof] *= d.damping_scale;
-  }
-  mm->dof_armature[r.spin_dof] *= d.armature_scale;
-  if (d.skew_deg != 45) set_hinge_skew(mm, d.skew_deg);
-  DataPtr data(mj_makeData(mm));
-  mj_setConst(mm, data.get());
+  apply_rotor_design(m.get(), d.design);
   return m;
 }
 
 TEST(AnalyticRotor, MechanicsMatchesTheLinearizedSimulatorOverRotorDesigns) {
   const std::vector<Design> designs = {
-      {"bundled"}, {"blades x2", 2.0}, {"blades x0.5", 0.5}, {"bell x3", 1, 3.0}, {"bell x10", 1, 10.0},
-      {"skew 30", 1, 1, 30}, {"skew 60", 1, 1, 60}, {"offset 25 mm", 1, 1, 45, 0.025},
-      {"offset 10 mm", 1, 1, 45, 0.010}, {"damping x100", 1, 1, 45, 0.018, 100}};
+      {"bundled", {}}, {"blades x2", {2.0}}, {"blades x0.5", {0.5}}, {"bell x3", {1, 3.0}}, {"bell x10", {1, 10.0}},
+      {"skew 30", {1, 1, 30}}, {"skew 60", {1, 1, 60}}, {"offset 25 mm", {1, 1, 45, 0.025}},
+      {"offset 10 mm", {1, 1, 45, 0.010}}, {"damping x100", {1, 1, 45, 0, 100}}};
   RotorModesOptions mechanics;
   mechanics.aerodynamics = mechanics.motor = mechanics.hinge_friction = false;
   for (const Design& d : designs) {

@@ -11,12 +11,15 @@ void add_stand_command(CLI::App& app) {
                                           "fit K_a and gamma0; validate the mixer's hinge-dynamics assumptions");
   struct Args {
     std::string out = "out/stand", model;
+    std::vector<std::string> overlays;
     bool quick = false, no_encoder = false, quiet = false;
     int threads = 2;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--out", args->out, "output directory (stand.json, report.md, PNG plots)")->capture_default_str();
   cmd->add_option("--model", args->model, "stand MJCF (default: bundled mjcf/test_stand.xml)")->check(CLI::ExistingFile);
+  cmd->add_option("--overlay", args->overlays, "model overlay YAML over the stand model, e.g. a gap fit's overlay.yaml (repeatable)")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--quick", args->quick, "reduced sweep (3 throttles, 4 amplitudes, 2 inflows) for tests");
   cmd->add_flag("--no-encoder", args->no_encoder, "drive the law with the true rotor angle instead of the AS5600");
   cmd->add_option("--threads", args->threads, "worker threads")->check(CLI::Range(1, 64))->capture_default_str();
@@ -24,6 +27,7 @@ void add_stand_command(CLI::App& app) {
   cmd->callback([args] {
     StandSweepOptions o;
     o.model = args->model;
+    o.overlays.assign(args->overlays.begin(), args->overlays.end());
     o.threads = args->threads;
     o.quiet = args->quiet;
     o.rig.use_encoder = !args->no_encoder;

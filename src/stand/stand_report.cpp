@@ -182,7 +182,33 @@ void write_stand_outputs(const StandSweepResult& r, const StandSweepOptions& o,
   md << "| analytic model, mechanics (docs/hinge_dynamics.md) | - | " << fmt(hover_modes(r).speed_rad_s, 1) << " | "
      << fmt(a.collective.per_rev, 3) << " | " << fmt(a.collective.damping_ratio, 3) << " | " << fmt(a.differential.per_rev, 3)
      << " | " << fmt(a.differential.damping_ratio, 3) << " |\n";
+  for (const auto& t : r.throttles)
+    if (t.thrust_fraction == 1.0)
+      md << "| analytic model, air + motor (stand/analytic_cyclic.h) | " << fmt(t.throttle, 3) << " | "
+         << fmt(t.analytic.omega_rad_s, 1) << " | " << fmt(t.analytic.collective.per_rev, 3) << " | "
+         << fmt(t.analytic.collective.damping_ratio, 3) << " | " << fmt(t.analytic.differential.per_rev, 3) << " | "
+         << fmt(t.analytic.differential.damping_ratio, 3) << " |\n";
   md << "\n";
+
+  md << "## The analytic model against the stand\n\n"
+        "The independent linear model (docs/hinge_dynamics.md §2: rigid blades on the skewed hinges, small-angle "
+        "strip theory with Pitt-Peters' first harmonic, the averaged motor) at each throttle. It leaves out the "
+        "hinges' dry friction, stall, the stops and the speed's droop with A; the stand's K_a is the slope over "
+        "A <= " << fmt(o.linear_max_amplitude, 2) << " with all of them.\n\n"
+        "| C | K_a stand / analytic (N m) | stand |M| / A at its smallest A | gamma0 stand / analytic (deg) | "
+        "speed stand / analytic (rad/s) | thrust stand / analytic (N) |\n|---|---|---|---|---|---|\n";
+  for (const auto& t : r.throttles) {
+    const AmplitudePoint* smallest = nullptr;
+    for (const auto& p : t.amplitude_sweep)
+      if (p.amplitude > 0 && (!smallest || p.amplitude < smallest->amplitude)) smallest = &p;
+    md << "| " << fmt(t.throttle) << " | " << fmt(t.k_a.slope, 2) << " / " << fmt(t.analytic.k_a_n_m, 2) << " | "
+       << (smallest ? fmt(smallest->m.moment_n_m / smallest->amplitude, 2) + " (A = " + fmt(smallest->amplitude, 3) + ")" : "-") << " | "
+       << fmt(t.phase.gamma0_deg, 1) << " / " << fmt(t.analytic.gamma0_deg, 1) << " | "
+       << fmt(t.at_amplitude(0).speed_rad_s, 1) << " / " << fmt(t.analytic.omega_rad_s, 1) << " | "
+       << fmt(t.at_amplitude(0).thrust_n, 2) << " / " << fmt(t.analytic.thrust_n, 2) << " |\n";
+  }
+  md << "\nOver rotor designs at small A without the friction the two agree within 3 % and 4 deg "
+        "(`AnalyticCyclic.MatchesTheStandsKaAndGamma0OverRotorDesigns`).\n\n";
 
   md << "## The mixer's assumptions, tested\n\n"
      << "| assumption (paper eq. 2) | verdict | numbers |\n|---|---|---|\n";

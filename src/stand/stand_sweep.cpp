@@ -5,9 +5,11 @@
 #include <string>
 
 #include "physics/rotor_geometry.h"
+#include "sim/model_overlay.h"
 #include "sim/params.h"
 #include "sim/progress.h"
 #include "stand/parallel_jobs.h"
+#include "stand/rotor_design.h"
 
 namespace hongsim {
 namespace {
@@ -18,6 +20,7 @@ double wrap_deg(double a) { return std::remainder(a, 360.0); }
 
 ModelPtr stand_model(const StandSweepOptions& o, double dt = 0) {
   ModelPtr m = load_model(o.model.empty() ? bundled_model("test_stand.xml") : o.model);
+  for (const auto& ov : o.overlays) apply_overlay_file(m.get(), ov);
   if (dt > 0) m->opt.timestep = dt;
   return m;
 }
@@ -113,28 +116,6 @@ double find_throttle_for_thrust(StandRig& rig, double thrust_n) {
   return c;
 }
 
-void lock_blade_hinges(mjModel* m) {
-  for (const RotorRef& r : find_rotors(m))
-    for (const BladeRef& b : r.blades) {
-      const int j = m->dof_jntid[b.hinge_dof];
-      m->jnt_limited[j] = 1;
-      m->jnt_range[2 * j] = m->jnt_range[2 * j + 1] = 0;
-    }
-}
-
-void set_hinge_skew(mjModel* m, double skew_deg) {
-  const double s = std::sin(skew_deg * kDeg), c = std::cos(skew_deg * kDeg);
-  for (const RotorRef& r : find_rotors(m))
-    for (int k = 0; k < 2; ++k) {
-      double* axis = m->jnt_axis + 3 * m->dof_jntid[r.blades[k].hinge_dof];
-      axis[0] = s;
-      axis[1] = 0;
-      axis[2] = k == 0 ? -c : c;
-    }
-  DataPtr d(mj_makeData(m));
-  mj_setConst(m, d.get());
-}
-
 const RotorMode* find_mode(const RotorModes& modes, const std::string& name) {
   for (const RotorMode& m : modes.modes)
     if (m.name == name) return &m;
@@ -148,7 +129,6 @@ const RotorModes& hover_modes(const StandSweepResult& r) {
 
 StandSweepResult run_stand_sweep(const StandSweepOptions& o) {
   StandSweepResult r{};
-  const std::filesystem::path model_path = o.model.empty() ? bundled_model("test_stand.xml") : o.model;
   {
     ModelPtr m = stand_model(o);
     r.dt = m->opt.timestep;
@@ -227,6 +207,7 @@ StandSweepResult run_stand_sweep(const StandSweepOptions& o) {
         ModelPtr m = stand_model(o);
         r.analytic_modes = analytic_lag_modes(analytic_rotor_from_model(m.get(), find_rotors(m.get()).at(0)),
                                               r.modes.front().speed_rad_s);
+        for (auto& t : r.throttles) t.analytic = analytic_cyclic(m.get(), t.throttle);
       }
       RotorModesOptions torque_source = smooth;
       torque_source.motor = false;

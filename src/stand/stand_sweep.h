@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "stand/analytic_cyclic.h"
 #include "stand/analytic_rotor.h"
 #include "stand/rotor_modes.h"
 #include "stand/stand_rig.h"
@@ -16,6 +17,7 @@ namespace hongsim {
 
 struct StandSweepOptions {
   std::filesystem::path model = "";  // empty: the bundled test_stand.xml
+  std::vector<std::filesystem::path> overlays;  // model overlays (sim/model_overlay.h), in order
   double hover_thrust_n = 11.0;      // per rotor: 2.25 kg * g / 2 (paper)
   std::vector<double> thrust_fractions{0.4, 0.7, 1.0, 1.25, 1.5};
   std::vector<double> amplitudes{0, 0.02, 0.04, 0.06, 0.08, 0.10, 0.125, 0.15, 0.2, 0.25, 0.3};
@@ -63,6 +65,7 @@ struct ThrottleResult {
   LinearFit k_a;
   PhaseFit phase;
   std::vector<InflowResult> inflow;
+  AnalyticCyclic analytic;  // the analytic model at the same throttle (stand/analytic_cyclic.h)
   const StandMeasurement& at_amplitude(double a) const;
 };
 
@@ -101,9 +104,5 @@ const RotorModes& hover_modes(const StandSweepResult& r);
 
 // The stand.json document (schema in the issue / docs/stand.md).
 nlohmann::json stand_json(const StandSweepResult& r);
-
-// Model variants used by the honest-emergence checks.
-void lock_blade_hinges(mjModel* m);
-void set_hinge_skew(mjModel* m, double skew_deg);
 
 }  // namespace hongsim

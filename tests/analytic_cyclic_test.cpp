@@ -1,0 +1,80 @@
+// The analytic rotor's response to the cyclic law (stand/analytic_cyclic.h) against the MuJoCo
+// stand over rotor designs (issue 13 §2): the blades' mass, the bell's inertia, the hinges' skew,
+// offset and damping, and the rotor speed. The stand flies the law at a small amplitude
+// (A = 0.02: hinge swings of ~2.5 deg, far from the stops) with the hinges' dry friction off,
+// the one effect the linear model leaves out on purpose; friction's share is printed next to it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "physics/rotor_geometry.h"
+#include "sim/model.h"
+#include "sim/params.h"
+#include "stand/analytic_cyclic.h"
+#include "stand/rotor_design.h"
+#include "stand/stand_rig.h"
+
+namespace hongsim {
+namespace {
+
+constexpr double kAmplitude = 0.02;
+
+struct Case {
+  const char* name;
+  RotorDesign design;
+  double throttle = 0.56;
+};
+
+ModelPtr case_model(const Case& c, bool friction) {
+  ModelPtr m = load_model(bundled_model("test_stand.xml"));
+  apply_rotor_design(m.get(), c.design);
+  if (!friction) set_param(m.get(), "blade_hinge.frictionloss_nm", {0});
+  return m;
+}
+
+struct StandCyclic { double k_a, gamma0_deg; };
+
+// The stand's K_a and gamma0 from one amplitude against the still rotor (stand_sweep's
+// convention: the thrust excess at atan2(M_x, -M_y), gamma0 beyond phi = 0 in the spin sense).
+StandCyclic stand_cyclic(ModelPtr m, double throttle) {
+  const double s = find_rotors(m.get()).at(0).spin_sign;
+  StandRig rig(std::move(m));
+  const StandMeasurement still = rig.measure({throttle, 0, 0, 0, 0});
+  const StandMeasurement on = rig.measure({throttle, kAmplitude, 0, 0, 0});
+  const double mx = on.moment_R_n_m[0] - still.moment_R_n_m[0], my = on.moment_R_n_m[1] - still.moment_R_n_m[1];
+  return {std::hypot(mx, my) / kAmplitude, std::remainder(s * std::atan2(mx, -my) * 180 / M_PI, 360.0)};
+}
+
+TEST(AnalyticCyclic, MatchesTheStandsKaAndGamma0OverRotorDesigns) {
+  // The issue's four rows (bundled, blades x2, bell x3, skew 30), then the rest of the grid.
+  const std::vector<Case> cases = {
+      {"bundled", {}},
+      {"blades x2", {2.0}},
+      {"bell x3", {1, 3.0}},
+      {"skew 30", {1, 1, 30}},
+      {"blades x0.5", {0.5}},
+      {"bell x1.5", {1, 1.5}},
+      {"skew 60", {1, 1, 60}},
+      {"offset 25 mm", {1, 1, 45, 0.025}},
+      {"offset 12 mm", {1, 1, 45, 0.012}},
+      {"damping x30", {1, 1, 45, 0, 30}},
+      {"C 0.35", {}, 0.35},
+      {"C 0.85", {}, 0.85},
+  };
+  for (const Case& c : cases) {
+    const AnalyticCyclic a = analytic_cyclic(case_model(c, false).get(), c.throttle);
+    const StandCyclic sim = stand_cyclic(case_model(c, false), c.throttle);
+    const StandCyclic rough = stand_cyclic(case_model(c, true), c.throttle);
+    std::printf("[analytic cyclic] %-12s K_a %6.3f / %6.3f N m (%+5.1f %%), gamma0 %7.1f / %7.1f deg (%+5.1f); "
+                "collective %.3f /rev; with friction %6.3f N m, %7.1f deg\n",
+                c.name, a.k_a_n_m, sim.k_a, 100 * (a.k_a_n_m / sim.k_a - 1), a.gamma0_deg, sim.gamma0_deg,
+                std::remainder(a.gamma0_deg - sim.gamma0_deg, 360.0), a.collective.per_rev, rough.k_a, rough.gamma0_deg);
+    EXPECT_NEAR(a.k_a_n_m, sim.k_a, 0.15 * sim.k_a) << c.name;
+    EXPECT_NEAR(std::remainder(a.gamma0_deg - sim.gamma0_deg, 360.0), 0.0, 10.0) << c.name;
+  }
+}
+
+}  // namespace
+}  // namespace hongsim
