@@ -1,6 +1,7 @@
 #include <cstdio>
 
 #include "cli/commands.h"
+#include "stand/design_map.h"
 #include "stand/stand_report.h"
 #include "stand/stand_sweep.h"
 
@@ -12,7 +13,7 @@ void add_stand_command(CLI::App& app) {
   struct Args {
     std::string out = "out/stand", model;
     std::vector<std::string> overlays;
-    bool quick = false, no_encoder = false, quiet = false;
+    bool quick = false, no_encoder = false, quiet = false, sensitivity = false;
     int threads = 2;
   };
   auto args = std::make_shared<Args>();
@@ -21,10 +22,25 @@ void add_stand_command(CLI::App& app) {
   cmd->add_option("--overlay", args->overlays, "model overlay YAML over the stand model, e.g. a gap fit's overlay.yaml (repeatable)")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--quick", args->quick, "reduced sweep (3 throttles, 4 amplitudes, 2 inflows) for tests");
+  cmd->add_flag("--sensitivity", args->sensitivity,
+                "instead of the sweep: K_a, gamma0, linear range and thrust loss against each rotor parameter, and a "
+                "map over the hub-to-blade inertia ratio and the skew (design_map.md)");
   cmd->add_flag("--no-encoder", args->no_encoder, "drive the law with the true rotor angle instead of the AS5600");
   cmd->add_option("--threads", args->threads, "worker threads")->check(CLI::Range(1, 64))->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "no progress output");
   cmd->callback([args] {
+    if (args->sensitivity) {
+      DesignMapOptions d;
+      d.model = args->model;
+      d.overlays.assign(args->overlays.begin(), args->overlays.end());
+      d.threads = args->threads;
+      d.quiet = args->quiet;
+      const DesignMap map = run_design_map(d);
+      write_design_map(map, args->out);
+      std::printf("stand --sensitivity: K_a %.2f N m, gamma0 %.1f deg, collective lag mode %.3f /rev -> %s/design_map.md\n",
+                  map.bundled.k_a_n_m, map.bundled.gamma0_deg, map.bundled.collective_per_rev, args->out.c_str());
+      return;
+    }
     StandSweepOptions o;
     o.model = args->model;
     o.overlays.assign(args->overlays.begin(), args->overlays.end());

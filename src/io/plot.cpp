@@ -326,6 +326,60 @@ BoxStats box_stats(std::vector<double> values) {
   return {values.front(), percentile(0.25), percentile(0.5), percentile(0.75), values.back()};
 }
 
+void plot_map_png(const std::filesystem::path& png, const MapSpec& spec) {
+  if (spec.x.size() < 2 || spec.y.size() < 2 || spec.z.size() != spec.y.size()) fail(png, "map: grid and z do not match");
+  for (const auto& row : spec.z)
+    if (row.size() != spec.x.size()) fail(png, "map: a row of z is not as long as x");
+  // Blocks of constant x, as gnuplot's pm3d and contour expect (a blank line between them).
+  std::string body = "$MAP << EOD\n";
+  for (std::size_t ix = 0; ix < spec.x.size(); ++ix) {
+    for (std::size_t iy = 0; iy < spec.y.size(); ++iy) {
+      append_number(body, spec.x[ix]);
+      body += ' ';
+      append_number(body, spec.y[iy]);
+      body += ' ';
+      append_number(body, std::isfinite(spec.z[iy][ix]) ? spec.z[iy][ix] : NAN);
+      body += '\n';
+    }
+    body += '\n';
+  }
+  body += "EOD\n$MARKS << EOD\n";
+  for (const auto& [mx, my] : spec.marks) {
+    append_number(body, mx);
+    body += ' ';
+    append_number(body, my);
+    body += " 0\n";
+  }
+  body += "EOD\n";
+  body += "set title " + quote(spec.title) + "\nset xlabel " + quote(spec.xlabel) + "\nset ylabel " + quote(spec.ylabel) +
+          "\nset cblabel " + quote(spec.zlabel) + "\n";
+  if (spec.logx) body += "set logscale x\n";
+  body += "set view map\nset pm3d at b interpolate 2,2\nset palette rgbformulae 33,13,10\nset key at graph 0.98, graph 0.04 right bottom opaque box\n";
+  if (!spec.contours.empty()) {
+    body += "set contour base\nset cntrparam levels discrete ";
+    for (std::size_t i = 0; i < spec.contours.size(); ++i) {
+      if (i) body += ',';
+      append_number(body, spec.contours[i]);
+    }
+    body += "\nset cntrlabel onecolor format '%g'\n";
+  }
+  body += "set xrange [";
+  append_number(body, spec.x.front());
+  body += ':';
+  append_number(body, spec.x.back());
+  body += "]\nset yrange [";
+  append_number(body, spec.y.front());
+  body += ':';
+  append_number(body, spec.y.back());
+  body += "]\n";
+  body += "splot $MAP using 1:2:3 with pm3d nocontours notitle" +
+          std::string(spec.contours.empty() ? "" : ", $MAP using 1:2:3 with lines lc rgb 'black' lw 1.5 nosurface notitle") +
+          (spec.marks.empty() ? std::string() : ", $MARKS using 1:2:3 with points pt 7 ps 2.5 lc rgb 'black' nocontours title " +
+                                                   quote(spec.mark_label.empty() ? "design" : spec.mark_label)) +
+          "\n";
+  render(png, spec.width, spec.height, body);
+}
+
 void plot_boxplot_png(const std::filesystem::path& png, const std::string& title,
                       const std::string& ylabel,
                       const std::vector<std::pair<std::string, std::vector<double>>>& groups) {

@@ -43,6 +43,21 @@ void plot_png(const std::filesystem::path& png, const PlotSpec& spec);
 void plot_grid_png(const std::filesystem::path& png, const std::vector<PlotSpec>& panels,
                    int rows, int cols, const std::string& title);
 
+// A scalar field z(x, y) on a (possibly non-uniform) grid as a colour map with contour lines,
+// and marked points (a design among its variants). z[iy][ix]; NaN cells are left blank.
+struct MapSpec {
+  std::string title, xlabel, ylabel, zlabel;
+  std::vector<double> x, y;
+  std::vector<std::vector<double>> z;
+  std::vector<double> contours;                   // z levels drawn as labelled lines
+  std::vector<std::pair<double, double>> marks;   // (x, y) points
+  std::string mark_label;
+  bool logx = false;
+  int width = 900, height = 650;
+};
+// Throws std::runtime_error naming the PNG if the grid is inconsistent or gnuplot fails.
+void plot_map_png(const std::filesystem::path& png, const MapSpec& spec);
+
 // Five-number summary of a box plot, as in the paper's Fig. 11: whiskers at min and max,
 // box from the 25th to the 75th percentile, line at the median. Percentiles interpolate
 // linearly between order statistics (numpy's default, R type 7).

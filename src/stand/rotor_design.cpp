@@ -14,11 +14,17 @@ void apply_rotor_design(mjModel* m, const RotorDesign& d) {
   for (const RotorRef& r : find_rotors(m)) {
     for (const BladeRef& b : r.blades) {
       m->body_mass[b.body] *= d.blade_mass_scale;
-      for (int i = 0; i < 3; ++i) m->body_inertia[3 * b.body + i] *= d.blade_mass_scale;
+      for (int i = 0; i < 3; ++i) m->body_inertia[3 * b.body + i] *= d.blade_mass_scale * d.blade_inertia_scale;
       if (d.hinge_offset_m > 0) m->body_pos[3 * b.body] = std::copysign(d.hinge_offset_m, m->body_pos[3 * b.body]);
       m->dof_damping[b.hinge_dof] *= d.hinge_damping_scale;
+      if (d.stop_deg > 0) {
+        const int j = m->dof_jntid[b.hinge_dof];
+        m->jnt_range[2 * j] = -d.stop_deg * kDeg;
+        m->jnt_range[2 * j + 1] = d.stop_deg * kDeg;
+      }
     }
     m->dof_armature[r.spin_dof] *= d.bell_inertia_scale;
+    for (int i = 0; i < 3; ++i) m->body_inertia[3 * r.hub_body + i] *= d.hub_inertia_scale;
   }
   if (d.skew_deg != 45) set_hinge_skew(m, d.skew_deg);
   DataPtr data(mj_makeData(m));

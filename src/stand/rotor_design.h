@@ -12,6 +12,10 @@ struct RotorDesign {
   double skew_deg = 45;            // hinge axis from the spin axis, in the span-thrust plane
   double hinge_offset_m = 0;       // 0: as built; else the hinge's distance from the shaft
   double hinge_damping_scale = 1;  // the hinges' viscous damping
+  double blade_inertia_scale = 1;  // each blade's inertia about its centre of mass, mass kept
+                                   // (the mass's spread along the span)
+  double hub_inertia_scale = 1;    // the hub body's own inertia (without the bell)
+  double stop_deg = 0;             // 0: as built; else the hinges' stops at +-stop_deg
 };
 
 // Applies `d` to every rotor of `m` (its values are factors on, or replacements of, the model's).
