@@ -390,7 +390,7 @@ TEST(GapStandLog, EscLagDelaysTheSpeedResponseToAThrottleStep) {
 
 TEST(GapStandIdentProtocol, EachLibraryEntryLeavesItsOwnSignature) {
   const StandProtocol p = load_stand_protocol(std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios" / "stand" / "ident_stand.yaml");
-  EXPECT_NEAR(p.duration_s(), 10.9, 1e-9);
+  EXPECT_NEAR(p.duration_s(), 11.5, 1e-9);
   const StandNoise nz;
   const auto started = std::chrono::steady_clock::now();
   const io::FlightLog ideal = run_stand_protocol(p, {}, 1, nullptr);

@@ -1,5 +1,5 @@
 # Stand identification protocol (issue 12 §2 `synth --stand`): one rotor on the 6-axis load
-# cell (mjcf/test_stand.xml), 10.9 s, for the library entries a stand can see (gap/library.yaml):
+# cell (mjcf/test_stand.xml), 11.5 s, for the library entries a stand can see (gap/library.yaml):
 #   esc_lag.tau_s, encoder.filter_delay_s, encoder.offset_residual_deg,
 #   blade_hinge.frictionloss_nm, blade_mass_imbalance.delta_kg,
 #   rotor_thrust_loss.fraction (the stand's rotor is rotor 1: only the first value acts),
@@ -43,6 +43,13 @@ segments:
   - {duration: 0.3, throttle: 0.35}
   - {duration: 0.6, throttle: 0.35, amplitude: 0.05, phase_deg: 0}
   - {duration: 0.6, throttle: 0.35, amplitude: 0.05, phase_deg: 90}
+  # Down from the low speed's cyclic in two throttle steps, after the lag motion has died out
+  # (0.3 s is 7 time constants of the collective mode at 362 rad/s): stepping straight from
+  # C 0.35 with A 0.05 to C 0.85 broke the lead-lag motion up into a 20-25 N rotating force for
+  # some motors (Kv 420, 438, 456 rpm/V) and not for one 0.005 % off; a straight step from the
+  # quiet rotor still did at Kv 432 (docs/gap.md, session 11).
+  - {duration: 0.3, throttle: 0.35}
+  - {duration: 0.3, throttle: 0.60}
   - {duration: 0.3, throttle: 0.85}
   - {duration: 0.6, throttle: 0.85, amplitude: 0.08, phase_deg: 0}
   - {duration: 0.6, throttle: 0.85, amplitude: 0.08, phase_deg: 90}
