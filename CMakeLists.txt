@@ -23,13 +23,14 @@ find_package(Ceres REQUIRED)  # gap workflow: simulator-in-the-loop fits (libcer
 # Flight-software plugins (shared libraries loaded by name); sets HONGSIM_PLUGIN_DIR.
 add_subdirectory(plugins)
 
-# The library: one folder per architectural layer (sim, physics, sensors, fsw, stand, bench, io, gap).
+# The library: one folder per architectural layer (sim, physics, sensors, fsw, stand, bench, io, gap, sweep).
 file(GLOB_RECURSE HONGSIM_LIB_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/sim/*.cpp ${CMAKE_SOURCE_DIR}/src/physics/*.cpp
   ${CMAKE_SOURCE_DIR}/src/sensors/*.cpp ${CMAKE_SOURCE_DIR}/src/fsw/*.cpp
   ${CMAKE_SOURCE_DIR}/src/stand/*.cpp ${CMAKE_SOURCE_DIR}/src/bench/*.cpp
   ${CMAKE_SOURCE_DIR}/src/io/*.cpp ${CMAKE_SOURCE_DIR}/src/render/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/experiments/*.cpp ${CMAKE_SOURCE_DIR}/src/gap/*.cpp)
+  ${CMAKE_SOURCE_DIR}/src/experiments/*.cpp ${CMAKE_SOURCE_DIR}/src/gap/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/sweep/*.cpp)
 add_library(hongsim_core STATIC ${HONGSIM_LIB_SOURCES})
 target_include_directories(hongsim_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(hongsim_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp

@@ -16,3 +16,6 @@ gtest_discover_tests(hongsim_tests
   TEST_FILTER "*Long*"
   DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS long)
+# The sweep's tests run jobs through the CLI itself.
+add_dependencies(hongsim_tests hongsim)
+target_compile_definitions(hongsim_tests PRIVATE HONGSIM_EXECUTABLE="$<TARGET_FILE:hongsim>")

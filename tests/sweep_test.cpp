@@ -1,0 +1,138 @@
+// hongsim sweep (sweep/sweep_spec.h, sweep/sweep_runner.h): a spec expands to the product of its
+// axes and seeds in a fixed order with reproducible random draws, bad specs are one-line errors,
+// and the local backend runs each job as the CLI would (its log bit-identical to a direct run),
+// keeps a failing job from stopping the others, and resumes: finished jobs are skipped, failed
+// ones retried.
+#include <gtest/gtest.h>
+
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "io/json_file.h"
+#include "support/error_of.h"
+#include "support/expect_contains.h"
+#include "support/scratch_dir.h"
+#include "sweep/sweep_runner.h"
+#include "sweep/sweep_spec.h"
+
+extern char** environ;
+
+namespace hongsim::sweep {
+namespace {
+
+using testing_support::ScratchDir;
+using testing_support::slurp;
+
+std::filesystem::path write_spec(const ScratchDir& dir, const std::string& name, const std::string& body) {
+  const auto p = dir.path / (name + ".yaml");
+  std::ofstream(p) << body;
+  return p;
+}
+
+const std::string kBase = "base: " + std::string(HONGSIM_SOURCE_DIR) + "/scenarios/hover_sea.yaml\n";
+
+TEST(Sweep, SpecExpandsToTheProductOfItsAxesAndSeeds) {
+  ScratchDir dir("sweep_spec");
+  const auto f = write_spec(dir, "s", "name: s\ncommand: run\n" + kBase + "seeds: [1, 2]\nseed: 3\naxes:\n"
+                                      "  - {key: effects.mass_error.delta_kg, values: [0, 0.1, 0.2]}\n"
+                                      "  - {key: effects.wind.steady_m_s, random: {count: 2, lo: [-1, -1, 0], hi: [1, 1, 0]}}\n");
+  const SweepSpec s = load_sweep_spec(f);
+  const auto jobs = expand_jobs(s);
+  ASSERT_EQ(jobs.size(), 12u);
+  EXPECT_EQ(jobs[0].id, "0000");
+  EXPECT_EQ(jobs[11].id, "0011");
+  // First axis slowest, seeds fastest.
+  EXPECT_EQ(jobs[0].params[0].second, "0");
+  EXPECT_EQ(*jobs[0].seed, 1);
+  EXPECT_EQ(*jobs[1].seed, 2);
+  EXPECT_EQ(jobs[1].params, jobs[0].params);
+  EXPECT_NE(jobs[2].params[1].second, jobs[0].params[1].second);
+  EXPECT_EQ(jobs[4].params[0].second, "0.1");
+  // The draws: lists in flow style, within the bounds, the same for the same seed, not for another.
+  const std::string w = jobs[0].params[1].second;
+  EXPECT_EQ(w.front(), '[');
+  EXPECT_EQ(load_sweep_spec(f).axes[1].values, s.axes[1].values);
+  const auto g = write_spec(dir, "g", slurp(f).replace(slurp(f).find("seed: 3"), 7, "seed: 4"));
+  EXPECT_NE(load_sweep_spec(g).axes[1].values, s.axes[1].values);
+  const auto args = job_arguments(s, jobs[3], dir.path / "j");
+  EXPECT_EQ(args[0], "run");
+  EXPECT_NE(std::find(args.begin(), args.end(), "effects.mass_error.delta_kg=0"), args.end());
+  EXPECT_NE(std::find(args.begin(), args.end(), "--seed"), args.end());
+}
+
+TEST(Sweep, BadSpecsAreOneLineErrors) {
+  ScratchDir dir("sweep_bad");
+  auto error = [&](const std::string& body) {
+    return testing_support::error_of([&] { load_sweep_spec(write_spec(dir, "bad", body)); });
+  };
+  EXPECT_CONTAINS(error("command: run\n" + kBase + "axes: [{key: a, values: [1]}]\nspeed: 3\n"), "unknown key 'speed'");
+  EXPECT_CONTAINS(error(kBase + "axes: [{key: a, values: [1]}]\n"), "key 'command' is required");
+  EXPECT_CONTAINS(error("command: fly\n" + kBase + "axes: [{key: a, values: [1]}]\n"), "expected one of run, stand");
+  EXPECT_CONTAINS(error("command: stand\naxes: [{key: duration, values: [1]}]\n"), "a stand sweep varies overlay keys");
+  EXPECT_CONTAINS(error("command: run\n" + kBase + "axes: [{key: a, values: [1], random: {count: 1, lo: 0, hi: 1}}]\n"),
+                  "needs exactly one of 'values' and 'random'");
+  EXPECT_CONTAINS(error("command: run\n" + kBase + "axes: [{key: a, random: {count: 2, lo: 1, hi: 0}}]\n"), "below 'lo'");
+  EXPECT_CONTAINS(error("command: run\n" + kBase + "axes: []\n"), "expected a non-empty list");
+  EXPECT_CONTAINS(error("command: run\nbase: nowhere.yaml\naxes: [{key: a, values: [1]}]\n"), "no file");
+}
+
+int run_cli(const std::vector<std::string>& args) {
+  std::vector<std::string> a = {HONGSIM_EXECUTABLE};
+  a.insert(a.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& s : a) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  pid_t pid;
+  if (posix_spawn(&pid, HONGSIM_EXECUTABLE, nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(Sweep, LocalBackendRunsJobsAsTheCliDoesAndResumes) {
+  ScratchDir dir("sweep_local");
+  // Job 1's mass is out of range: it fails, the others run.
+  const auto f = write_spec(dir, "s", "name: tiny\ncommand: run\n" + kBase + "set: [duration=0.4]\nseeds: [3]\naxes:\n"
+                                      "  - {key: effects.mass_error.delta_kg, values: [0, -99, 0.1]}\n");
+  const SweepSpec spec = load_sweep_spec(f);
+  SweepOptions o;
+  o.out = dir.path / "out";
+  o.executable = HONGSIM_EXECUTABLE;
+  o.jobs = 2;
+  o.quiet = true;
+  const SweepSummary first = run_sweep_local(spec, o);
+  EXPECT_EQ(first.total, 3);
+  EXPECT_EQ(first.ran, 2);
+  EXPECT_EQ(first.failed, 1);
+  const auto jobs = o.out / "jobs";
+  ASSERT_TRUE(std::filesystem::exists(jobs / "0000" / "job.json"));
+  ASSERT_TRUE(std::filesystem::exists(jobs / "0001.failed" / "job.json"));
+  EXPECT_CONTAINS(io::read_json(jobs / "0001.failed" / "job.json").at("error").get<std::string>(), "mass_error");
+  const nlohmann::json sweep = io::read_json(o.out / "sweep.json");
+  EXPECT_EQ(sweep.at("jobs_ok"), 2);
+  EXPECT_EQ(sweep.at("jobs_failed"), 1);
+  const std::string csv = slurp(o.out / "sweep.csv");
+  EXPECT_CONTAINS(csv, "id,seed,effects.mass_error.delta_kg,status,wall_s");
+  EXPECT_CONTAINS(csv, "0001,3,-99,failed");
+  // The job's log is what the CLI writes on its own, bit for bit.
+  ASSERT_EQ(run_cli({"run", spec.base.string(), "--set", "duration=0.4", "--set", "effects.mass_error.delta_kg=0.1", "--seed", "3",
+                     "--out", (dir.path / "direct").string(), "--quiet", "--no-plots"}), 0);
+  EXPECT_EQ(slurp(jobs / "0002" / "log.csv"), slurp(dir.path / "direct" / "log.csv"));
+  // Resume: the finished jobs are kept as they are, the failed one is retried.
+  const auto stamp = std::filesystem::last_write_time(jobs / "0000" / "job.json");
+  const SweepSummary again = run_sweep_local(spec, o);
+  EXPECT_EQ(again.skipped, 2);
+  EXPECT_EQ(again.failed, 1);
+  EXPECT_EQ(std::filesystem::last_write_time(jobs / "0000" / "job.json"), stamp);
+  EXPECT_FALSE(std::filesystem::exists(jobs / "0001.part"));
+  // A spec edited in place is refused rather than mixed into the old results.
+  const auto edited = write_spec(dir, "s", slurp(f).replace(slurp(f).find("0.1]"), 4, "0.2]"));
+  EXPECT_CONTAINS(testing_support::error_of([&] { run_sweep_local(load_sweep_spec(edited), o); }), "the spec changed since");
+}
+
+}  // namespace
+}  // namespace hongsim::sweep
