@@ -14,6 +14,7 @@ PACKAGES=(
   libpng-dev                        # PNG stills (strobe, posters)
   gnuplot-nox                       # PNG plots (pngcairo terminal)
   libceres-dev                      # gap workflow: nonlinear least squares and covariances
+  slurm-wlm munge                   # hongsim sweep --backend slurm, and its single-node test
 )
 
 missing=()

@@ -127,20 +127,143 @@ json job_metrics(const SweepSpec& spec, const fs::path& dir) {
   return m;
 }
 
+namespace {
+
+// Runs a program to its end; its stdout. Throws with its stderr's last line if it fails.
+std::string capture(const std::vector<std::string>& args) {
+  int out_pipe[2];
+  if (::pipe(out_pipe) != 0) throw std::runtime_error("sweep: pipe failed");
+  const fs::path err = fs::temp_directory_path() / ("hongsim_sweep_" + std::to_string(::getpid()) + ".err");
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, out_pipe[1], 1);
+  posix_spawn_file_actions_addclose(&actions, out_pipe[0]);
+  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<std::string> a = args;
+  std::vector<char*> argv;
+  for (auto& x : a) argv.push_back(x.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int e = ::posix_spawnp(&pid, a[0].c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(out_pipe[1]);
+  if (e != 0) {
+    ::close(out_pipe[0]);
+    throw std::runtime_error("sweep: cannot run " + a[0] + ": " + std::strerror(e) + (e == ENOENT ? " (is Slurm installed?)" : ""));
+  }
+  std::string text;
+  char buf[4096];
+  ssize_t n;
+  while ((n = ::read(out_pipe[0], buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR))
+    if (n > 0) text.append(buf, static_cast<std::size_t>(n));
+  ::close(out_pipe[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  const std::string message = last_line(err);
+  fs::remove(err);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error("sweep: " + a[0] + " failed: " + message);
+  return text;
+}
+
+std::vector<Job> jobs_to_run(const std::vector<Job>& jobs, const fs::path& out, int& skipped) {
+  std::vector<Job> todo;
+  skipped = 0;
+  for (const Job& j : jobs) {
+    if (finished(out, j)) ++skipped;
+    else todo.push_back(j);
+  }
+  return todo;
+}
+
+}  // namespace
+
+bool run_sweep_job(const SweepSpec& spec, const SweepOptions& o, int index) {
+  const std::vector<Job> jobs = expand_jobs(spec);
+  if (index < 0 || index >= static_cast<int>(jobs.size()))
+    throw std::runtime_error("sweep: --run-job " + std::to_string(index) + " is not a job of " + spec.file.string() +
+                             " (0.." + std::to_string(jobs.size() - 1) + ")");
+  const Job& j = jobs[index];
+  if (finished(o.out, j)) return true;
+  fs::create_directories(jobs_dir(o.out));
+  Running r{j, jobs_dir(o.out) / (j.id + ".part"), std::chrono::steady_clock::now()};
+  fs::remove_all(r.part);
+  fs::create_directories(r.part);
+  const pid_t pid = spawn(o.executable, job_arguments(spec, j, r.part), r.part);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  finish_job(spec, r, ok, o.out);
+  return ok && fs::exists(jobs_dir(o.out) / j.id);
+}
+
+SweepSummary run_sweep_slurm(const SweepSpec& spec, const SweepOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<Job> jobs = expand_jobs(spec);
+  SweepSummary s;
+  s.total = static_cast<int>(jobs.size());
+  const std::vector<Job> todo = jobs_to_run(jobs, o.out, s.skipped);
+  if (!todo.empty()) {
+    const fs::path slurm = fs::absolute(o.out) / "slurm";
+    fs::create_directories(slurm);
+    // Array task k runs the k-th job still to run (todo.txt holds their indices).
+    std::string list;
+    for (const Job& j : todo) list += std::to_string(j.index) + "\n";
+    io::write_file_atomically(slurm / "todo.txt", list);
+    auto quoted = [](const std::string& x) {
+      std::string q = "'";
+      for (char c : x) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      return q + "'";
+    };
+    const std::string script = "#!/bin/sh\n# hongsim sweep " + spec.name + ": one array task per job still to run\n"
+                               "index=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " + quoted((slurm / "todo.txt").string()) + ")\n"
+                               "exec " + quoted(o.executable.string()) + " sweep " + quoted(fs::absolute(spec.file).string()) +
+                               " --out " + quoted(fs::absolute(o.out).string()) + " --run-job \"$index\" --quiet\n";
+    io::write_file_atomically(slurm / "array.sh", script);
+    fs::permissions(slurm / "array.sh", fs::perms::owner_all, fs::perm_options::add);
+    std::vector<std::string> sbatch = {"sbatch", "--parsable", "--job-name=hongsim-" + spec.name,
+                                       "--array=0-" + std::to_string(todo.size() - 1) + "%" + std::to_string(std::max(1, o.jobs)),
+                                       "--ntasks=1", "--cpus-per-task=1", "--output=" + (slurm / "%A_%a.out").string(),
+                                       "--chdir=" + fs::current_path().string()};
+    sbatch.insert(sbatch.end(), o.sbatch_args.begin(), o.sbatch_args.end());
+    sbatch.push_back((slurm / "array.sh").string());
+    std::string id = capture(sbatch);
+    id = id.substr(0, id.find_first_of(";\n"));
+    if (id.empty()) throw std::runtime_error("sweep: sbatch printed no job id");
+    io::write_file_atomically(slurm / "job_id.txt", id + "\n");
+    Progress progress("hongsim sweep " + spec.name + " on Slurm (array job " + id + ")", static_cast<int>(todo.size()), o.quiet);
+    int reported = 0;
+    while (true) {
+      const std::string queued = capture({"squeue", "--noheader", "--jobs=" + id, "--format=%i"});
+      int done = 0;
+      for (const Job& j : todo)
+        done += fs::exists(jobs_dir(o.out) / j.id / "job.json") || fs::exists(jobs_dir(o.out) / (j.id + ".failed") / "job.json");
+      if (done > reported) {
+        progress.advance(done - reported);
+        reported = done;
+      }
+      if (queued.find_first_not_of(" \n") == std::string::npos) break;
+      ::usleep(static_cast<useconds_t>(o.poll_s * 1e6));
+    }
+  }
+  for (const Job& j : todo) {
+    if (fs::exists(jobs_dir(o.out) / j.id / "job.json")) ++s.ran;
+    else ++s.failed;  // failed, or an array task that never ran (cancelled, node lost)
+  }
+  collect_sweep(spec, o.out);
+  s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s;
+}
+
 SweepSummary run_sweep_local(const SweepSpec& spec, const SweepOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   fs::create_directories(jobs_dir(o.out));
   const std::vector<Job> jobs = expand_jobs(spec);
   SweepSummary s;
   s.total = static_cast<int>(jobs.size());
-  std::vector<Job> todo;
-  for (const Job& j : jobs) {
-    if (finished(o.out, j)) {
-      ++s.skipped;
-    } else {
-      todo.push_back(j);
-    }
-  }
+  const std::vector<Job> todo = jobs_to_run(jobs, o.out, s.skipped);
   Progress progress("hongsim sweep " + spec.name + " (" + std::to_string(s.skipped) + " of " + std::to_string(s.total) +
                         " done before)", static_cast<int>(todo.size()), o.quiet);
   std::map<pid_t, Running> running;

@@ -6,8 +6,13 @@
 // flight, and a re-run skips the finished jobs and retries the failed ones. At the end every job's
 // metrics go into DIR/sweep.csv and DIR/sweep.json (written atomically).
 //   local: a process pool, one simulation per core (--jobs N).
+//   slurm: an sbatch job array (DIR/slurm/array.sh, one array task per job still to run, at most
+//          --jobs at a time), each task running `hongsim sweep SPEC --out DIR --run-job INDEX`,
+//          which runs that job exactly as the local backend does; followed with squeue until the
+//          array has left the queue. DIR must be on a filesystem the nodes share.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -18,8 +23,10 @@ namespace hongsim::sweep {
 struct SweepOptions {
   std::filesystem::path out;
   std::filesystem::path executable;  // the hongsim binary the jobs run
-  int jobs = 2;                      // local workers
+  int jobs = 2;                      // local workers; slurm: array tasks at a time
   bool quiet = false;
+  std::vector<std::string> sbatch_args;  // slurm: further sbatch options (--partition=..., --time=...)
+  double poll_s = 2;                     // slurm: squeue interval
 };
 
 struct SweepSummary {
@@ -28,6 +35,9 @@ struct SweepSummary {
 };
 
 SweepSummary run_sweep_local(const SweepSpec& spec, const SweepOptions& options);
+SweepSummary run_sweep_slurm(const SweepSpec& spec, const SweepOptions& options);
+// One job (a Slurm array task's work): true if it succeeded.
+bool run_sweep_job(const SweepSpec& spec, const SweepOptions& options, int index);
 
 // The job's metrics, flat {name: number or null}: a run's metrics.json; a stand's hover K_a,
 // gamma0 (simulated and analytic), speed and thrust.
