@@ -8,6 +8,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -71,13 +72,35 @@ TEST(Sweep, BadSpecsAreOneLineErrors) {
   };
   EXPECT_CONTAINS(error("command: run\n" + kBase + "axes: [{key: a, values: [1]}]\nspeed: 3\n"), "unknown key 'speed'");
   EXPECT_CONTAINS(error(kBase + "axes: [{key: a, values: [1]}]\n"), "key 'command' is required");
-  EXPECT_CONTAINS(error("command: fly\n" + kBase + "axes: [{key: a, values: [1]}]\n"), "expected one of run, stand");
+  EXPECT_CONTAINS(error("command: fly\n" + kBase + "axes: [{key: a, values: [1]}]\n"), "expected one of gap-eval, run, stand");
   EXPECT_CONTAINS(error("command: stand\naxes: [{key: duration, values: [1]}]\n"), "a stand sweep varies overlay keys");
   EXPECT_CONTAINS(error("command: run\n" + kBase + "axes: [{key: a, values: [1], random: {count: 1, lo: 0, hi: 1}}]\n"),
                   "needs exactly one of 'values' and 'random'");
   EXPECT_CONTAINS(error("command: run\n" + kBase + "axes: [{key: a, random: {count: 2, lo: 1, hi: 0}}]\n"), "below 'lo'");
   EXPECT_CONTAINS(error("command: run\n" + kBase + "axes: []\n"), "expected a non-empty list");
   EXPECT_CONTAINS(error("command: run\nbase: nowhere.yaml\naxes: [{key: a, values: [1]}]\n"), "no file");
+}
+
+// gap-eval through a sweep: one job per case of the plan, checked against the plan's ids.
+TEST(Sweep, GapEvalSpecHasOneJobPerCaseOfThePlan) {
+  ScratchDir dir("sweep_gap_eval");
+  const SweepSpec all = load_sweep_spec(write_spec(dir, "all", "command: gap-eval\nplan: {seeds: 2, only: stand}\ncases: all\n"));
+  ASSERT_EQ(all.axes.size(), 1u);
+  EXPECT_EQ(all.axes[0].key, "case");
+  EXPECT_NE(std::find(all.axes[0].values.begin(), all.axes[0].values.end(), "esc_lag_2"), all.axes[0].values.end());
+  EXPECT_EQ(std::find(all.axes[0].values.begin(), all.axes[0].values.end(), "esc_lag_3"), all.axes[0].values.end());
+  const SweepSpec two = load_sweep_spec(write_spec(dir, "two", "command: gap-eval\ncases: [esc_lag_1, null_stand_1]\n"));
+  const auto jobs = expand_jobs(two);
+  ASSERT_EQ(jobs.size(), 2u);
+  const auto args = job_arguments(two, jobs[1], dir.path / "j");
+  EXPECT_EQ(args[0], "gap-eval");
+  EXPECT_NE(std::find(args.begin(), args.end(), "null_stand_1"), args.end());
+  EXPECT_CONTAINS(testing_support::error_of([&] { load_sweep_spec(write_spec(dir, "bad", "command: gap-eval\ncases: [no_such_case]\n")); }),
+                  "'no_such_case' is not a case of the plan");
+  EXPECT_CONTAINS(testing_support::error_of([&] {
+                    load_sweep_spec(write_spec(dir, "axes", "command: gap-eval\naxes: [{key: a, values: [1]}]\n"));
+                  }),
+                  "a gap-eval sweep's jobs are its plan's cases");
 }
 
 int run_cli(const std::vector<std::string>& args) {

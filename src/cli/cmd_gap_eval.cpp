@@ -11,9 +11,9 @@ void add_gap_eval_command(CLI::App& app) {
                   "null, pair and out-of-library cases; resumable (finished cases are kept)");
   struct Args {
     std::string out = "out/gap_eval", only = "all";
-    std::vector<std::string> entries, library, sets;
+    std::vector<std::string> entries, library, sets, cases;
     int seeds = 5, nulls = -1, threads = 2, bootstrap = 100;
-    bool no_pairs = false, no_ool = false, quiet = false, summary_only = false;
+    bool no_pairs = false, no_ool = false, quiet = false, summary_only = false, list_cases = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--out", a->out, "output directory")->capture_default_str();
@@ -30,6 +30,8 @@ void add_gap_eval_command(CLI::App& app) {
   cmd->add_option("--bootstrap", a->bootstrap, "bootstrap resamples per gap run")->capture_default_str()->check(CLI::Range(0, 100000));
   cmd->add_flag("--quiet", a->quiet, "no progress output");
   cmd->add_flag("--summary-only", a->summary_only, "score the cases finished in --out so far; run none (a campaign's table)");
+  cmd->add_option("--case", a->cases, "only this case of the plan, by id (repeatable; a sweep's job)");
+  cmd->add_flag("--list-cases", a->list_cases, "print the plan's case ids, one per line, and stop");
   cmd->callback([a] {
     gap::GapEvalOptions o;
     o.out_dir = a->out;
@@ -45,6 +47,11 @@ void add_gap_eval_command(CLI::App& app) {
     o.bootstrap = a->bootstrap;
     o.quiet = a->quiet;
     o.summary_only = a->summary_only;
+    o.cases = a->cases;
+    if (a->list_cases) {
+      for (const auto& id : gap::gap_eval_case_ids(o)) std::printf("%s\n", id.c_str());
+      return;
+    }
     const auto j = gap::run_gap_eval(o);
     std::printf("gap-eval: %s\n  -> %s/gap_eval.json, gap_eval.md\n", j["requirements"].dump().c_str(), a->out.c_str());
   });

@@ -160,19 +160,9 @@ nlohmann::json score_case(const EvalCase& c, const nlohmann::json& g, const Effe
   return s;
 }
 
-}  // namespace
-
-nlohmann::json run_gap_eval(const GapEvalOptions& o) {
-  const EffectLibrary lib = load_library(bundled_library_path());
-  std::filesystem::create_directories(o.out_dir);
-  // The nominal model per kind of experiment: flights and the stand.
-  const EffectOverlay nominal_flight = nominal_overlay(lib, experiment_model(kNullFlight).get());
-  const EffectOverlay nominal_stand = nominal_overlay(lib, experiment_model(kNullStand).get());
-  const auto nominal_flight_path = o.out_dir / "nominal.yaml", nominal_stand_path = o.out_dir / "nominal_stand.yaml";
-  write_overlay_file(nominal_flight_path, nominal_flight, "gap-eval's nominal model: every library entry at its absent value");
-  write_overlay_file(nominal_stand_path, nominal_stand,
-                     "gap-eval's nominal stand model: every library entry the stand has at its absent value");
-
+// The plan: every case of the options, in a fixed order (entries, nulls, pairs, out of library),
+// filtered by --only and --case.
+std::vector<EvalCase> plan_cases(const GapEvalOptions& o, const EffectLibrary& lib) {
   std::vector<EvalCase> cases;
   std::vector<std::string> names = o.entries;
   if (names.empty())
@@ -234,6 +224,38 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
       if (is_stand_experiment(c.scenario) == (o.only == "stand")) kept.push_back(c);
     cases = kept;
   }
+  if (!o.cases.empty()) {
+    std::vector<EvalCase> kept;
+    for (const auto& id : o.cases) {
+      const auto it = std::find_if(cases.begin(), cases.end(), [&](const EvalCase& c) { return c.id == id; });
+      if (it == cases.end()) throw std::runtime_error("gap-eval: --case " + id + " is not a case of this plan (see --list-cases)");
+      kept.push_back(*it);
+    }
+    cases = kept;
+  }
+  return cases;
+}
+
+}  // namespace
+
+std::vector<std::string> gap_eval_case_ids(const GapEvalOptions& o) {
+  std::vector<std::string> ids;
+  for (const EvalCase& c : plan_cases(o, load_library(bundled_library_path()))) ids.push_back(c.id);
+  return ids;
+}
+
+nlohmann::json run_gap_eval(const GapEvalOptions& o) {
+  const EffectLibrary lib = load_library(bundled_library_path());
+  std::filesystem::create_directories(o.out_dir);
+  // The nominal model per kind of experiment: flights and the stand.
+  const EffectOverlay nominal_flight = nominal_overlay(lib, experiment_model(kNullFlight).get());
+  const EffectOverlay nominal_stand = nominal_overlay(lib, experiment_model(kNullStand).get());
+  const auto nominal_flight_path = o.out_dir / "nominal.yaml", nominal_stand_path = o.out_dir / "nominal_stand.yaml";
+  write_overlay_file(nominal_flight_path, nominal_flight, "gap-eval's nominal model: every library entry at its absent value");
+  write_overlay_file(nominal_stand_path, nominal_stand,
+                     "gap-eval's nominal stand model: every library entry the stand has at its absent value");
+
+  const std::vector<EvalCase> cases = plan_cases(o, lib);
   nlohmann::json scores = nlohmann::json::array();
   int pending = 0;  // cases not finished (summary_only)
   for (std::size_t i = 0; i < cases.size(); ++i) {

@@ -28,7 +28,11 @@ struct GapEvalOptions {
   int bootstrap = 100;
   bool quiet = false;
   bool summary_only = false;         // score the finished cases only; run nothing (campaigns)
+  std::vector<std::string> cases;    // only these cases of the plan, by id (a sweep's jobs)
 };
+
+// The ids of the plan's cases, in order (what --case takes).
+std::vector<std::string> gap_eval_case_ids(const GapEvalOptions& options);
 
 // Writes DIR/gap_eval.json and DIR/gap_eval.md; returns the JSON.
 nlohmann::json run_gap_eval(const GapEvalOptions& options);

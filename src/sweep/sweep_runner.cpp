@@ -119,6 +119,20 @@ json job_metrics(const SweepSpec& spec, const fs::path& dir) {
       if (v.is_number() || v.is_null()) m[k] = v;
     return m;
   }
+  if (spec.command == "gap-eval") {
+    for (const auto& entry : fs::directory_iterator(dir / "cases")) {
+      const json score = io::read_json(entry.path() / "score.json");
+      if (score.contains("error")) throw std::runtime_error("case " + entry.path().filename().string() + ": " + score["error"].dump());
+      for (const auto& [k, v] : score.items()) {
+        if (v.is_boolean()) m[k] = v.get<bool>() ? 1 : 0;
+        else if (v.is_number() || v.is_null()) m[k] = v;
+        else if (k == "statistics")
+          for (const auto& [sk, sv] : v.items())
+            if (sv.is_number()) m[sk] = sv;
+      }
+    }
+    return m;
+  }
   const json j = io::read_json(dir / "stand.json");
   for (const auto& t : j.at("throttles"))
     if (t.at("thrust_fraction_of_hover").get<double>() == 1.0)
@@ -325,7 +339,11 @@ void collect_sweep(const SweepSpec& spec, const fs::path& out) {
   csv << "id,seed";
   for (const Axis& a : spec.axes) csv << ',' << a.key;
   csv << ",status,wall_s";
-  for (const auto& m : metric_names) csv << ',' << m;
+  // A metric named like one of the sweep's own columns (a gap-eval case's seed and wall time)
+  // is headed "metric.<name>".
+  std::set<std::string> own = {"id", "seed", "status", "wall_s"};
+  for (const Axis& a : spec.axes) own.insert(a.key);
+  for (const auto& m : metric_names) csv << ',' << (own.count(m) ? "metric." + m : m);
   csv << '\n';
   auto cell = [](std::string v) {  // a list value holds commas: quoted, as RFC 4180 does
     if (v.find_first_of(",\"") == std::string::npos) return v;

@@ -1,5 +1,6 @@
 #include "sweep/sweep_spec.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -8,6 +9,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "gap/gap_eval.h"
 #include "sim/model_overlay.h"
 #include "sim/yaml_reader.h"
 
@@ -76,8 +78,8 @@ SweepSpec load_sweep_spec(const std::filesystem::path& file) {
   s.file = file;
   MapReader r(root, file.string(), "");
   s.name = r.text("name", file.stem().string());
-  s.command = r.text("command", "", {"run", "stand"});
-  if (s.command.empty()) r.fail(root, "key 'command' is required (run or stand)");
+  s.command = r.text("command", "", {"run", "stand", "gap-eval"});
+  if (s.command.empty()) r.fail(root, "key 'command' is required (run, stand or gap-eval)");
   if (r.has("base")) {
     if (s.command != "run") r.fail(r.get("base"), "key 'base': only a run sweep has a base scenario");
     s.base = file.parent_path() / r.text("base", "");
@@ -102,6 +104,37 @@ SweepSpec load_sweep_spec(const std::filesystem::path& file) {
     }
   } else {
     s.seeds.push_back(std::nullopt);
+  }
+  if (s.command == "gap-eval") {
+    // The gap workflow's evaluation: one job per case of gap-eval's plan (its seeds and --only).
+    if (r.has("axes")) r.fail(r.get("axes"), "key 'axes': a gap-eval sweep's jobs are its plan's cases ('cases')");
+    gap::GapEvalOptions plan;
+    if (r.has("plan")) {
+      MapReader p(r.get("plan"), file.string(), "plan");
+      plan.seeds = static_cast<int>(p.number("seeds", plan.seeds, 1, 1000));
+      plan.only = p.text("only", plan.only, {"all", "flight", "stand"});
+      p.finish();
+    }
+    s.gap_eval_seeds = plan.seeds;
+    s.gap_eval_only = plan.only;
+    const std::vector<std::string> all = gap::gap_eval_case_ids(plan);
+    Axis axis{"case", {}};
+    const YAML::Node c = r.get("cases");
+    if (!c || (c.IsScalar() && c.Scalar() == "all")) {
+      axis.values = all;
+    } else if (c.IsSequence()) {
+      for (const auto& x : c) {
+        if (!x.IsScalar() || std::find(all.begin(), all.end(), x.Scalar()) == all.end())
+          r.fail(x, "key 'cases': '" + (x.IsScalar() ? x.Scalar() : std::string("?")) + "' is not a case of the plan (hongsim gap-eval --list-cases)");
+        axis.values.push_back(x.Scalar());
+      }
+    } else {
+      r.fail(c, "key 'cases': expected 'all' or a list of case ids");
+    }
+    if (axis.values.empty()) r.fail(root, "the plan has no cases");
+    s.axes.push_back(axis);
+    r.finish();
+    return s;
   }
   if (!r.has("axes")) r.fail(root, "key 'axes' is required (a list of {key, values} or {key, random})");
   const YAML::Node axes = r.get("axes");
@@ -178,7 +211,10 @@ std::vector<Job> expand_jobs(const SweepSpec& s) {
 
 std::vector<std::string> job_arguments(const SweepSpec& s, const Job& j, const std::filesystem::path& out) {
   std::vector<std::string> a;
-  if (s.command == "run") {
+  if (s.command == "gap-eval") {
+    a = {"gap-eval", "--out", out.string(), "--seeds", std::to_string(s.gap_eval_seeds), "--only", s.gap_eval_only,
+         "--case", j.params.at(0).second, "--quiet"};
+  } else if (s.command == "run") {
     a = {"run", s.base.string()};
     for (const auto& set : s.set) { a.push_back("--set"); a.push_back(set); }
     for (const auto& [k, v] : j.params) { a.push_back("--set"); a.push_back(k + "=" + v); }

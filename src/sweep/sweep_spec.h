@@ -6,6 +6,8 @@
 //
 //   name: hover_mass
 //   command: run                  # run (a scenario) | stand (the test stand, overlay axes only)
+//                                 # | gap-eval (one job per case: `plan: {seeds: 5, only: flight}`,
+//                                 #   `cases: all` or a list of ids; no axes)
 //   base: ../hover_sea.yaml       # run: the scenario, relative to this file
 //   set: [duration=5]             # run: --set overrides of every job
 //   args: [--quick]               # further arguments of every job's command line
@@ -42,6 +44,8 @@ struct SweepSpec {
   std::vector<std::optional<std::int64_t>> seeds;  // nullopt: the scenario's own
   std::uint64_t draw_seed = 1;
   std::vector<Axis> axes;
+  int gap_eval_seeds = 5;             // gap-eval: the plan's seeds per entry
+  std::string gap_eval_only = "all";  // gap-eval: the plan's --only
 };
 
 struct Job {
