@@ -5,7 +5,9 @@
 // ones retried.
 #include <gtest/gtest.h>
 
+#include <signal.h>
 #include <spawn.h>
+#include <unistd.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -155,6 +157,54 @@ TEST(Sweep, LocalBackendRunsJobsAsTheCliDoesAndResumes) {
   // A spec edited in place is refused rather than mixed into the old results.
   const auto edited = write_spec(dir, "s", slurp(f).replace(slurp(f).find("0.1]"), 4, "0.2]"));
   EXPECT_CONTAINS(testing_support::error_of([&] { run_sweep_local(load_sweep_spec(edited), o); }), "the spec changed since");
+}
+
+// kill -9 of a running sweep: what exists afterwards is finished jobs and ".part" directories
+// (never a half-written job at its final path), its job processes die with it, and the re-run
+// finishes the rest.
+TEST(Sweep, KilledSweepLeavesCompleteJobsOnlyAndResumes) {
+  ScratchDir dir("sweep_killed");
+  const auto f = write_spec(dir, "s", "name: killed\ncommand: run\n" + kBase + "set: [duration=0.6]\nseeds: [1, 2, 3]\naxes:\n"
+                                      "  - {key: effects.mass_error.delta_kg, values: [0, 0.1]}\n");
+  const auto out = dir.path / "out";
+  std::vector<std::string> a = {HONGSIM_EXECUTABLE, "sweep", f.string(), "--out", out.string(), "--jobs", "2", "--quiet"};
+  std::vector<char*> argv;
+  for (auto& x : a) argv.push_back(x.data());
+  argv.push_back(nullptr);
+  pid_t pid;
+  ASSERT_EQ(posix_spawn(&pid, HONGSIM_EXECUTABLE, nullptr, nullptr, argv.data(), environ), 0);
+  const auto jobs = out / "jobs";
+  for (int k = 0; k < 600 && !std::filesystem::exists(jobs / "0000" / "job.json"); ++k) usleep(50000);
+  ASSERT_TRUE(std::filesystem::exists(jobs / "0000" / "job.json"));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  usleep(300000);  // a job that outlived its sweep would still be writing now
+  int complete = 0, partial = 0;
+  for (const auto& e : std::filesystem::directory_iterator(jobs)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() > 5 && name.substr(name.size() - 5) == ".part") {
+      ++partial;
+      const auto before = std::filesystem::last_write_time(e.path() / "stdout.txt");
+      usleep(300000);
+      EXPECT_EQ(std::filesystem::last_write_time(e.path() / "stdout.txt"), before) << name << " is still being written";
+    } else {
+      ASSERT_TRUE(std::filesystem::exists(e.path() / "job.json")) << name;
+      ++complete;
+    }
+  }
+  EXPECT_GE(complete, 1);
+  std::printf("[sweep killed] after kill -9: %d complete job(s), %d partial\n", complete, partial);
+  SweepOptions o;
+  o.out = out;
+  o.executable = HONGSIM_EXECUTABLE;
+  o.quiet = true;
+  const SweepSummary resumed = run_sweep_local(load_sweep_spec(f), o);
+  EXPECT_EQ(resumed.skipped, complete);
+  EXPECT_EQ(resumed.ran + resumed.skipped, 6);
+  EXPECT_EQ(resumed.failed, 0);
+  for (const auto& e : std::filesystem::directory_iterator(jobs))
+    EXPECT_EQ(e.path().extension(), "") << e.path().filename();
 }
 
 }  // namespace
