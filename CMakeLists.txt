@@ -10,6 +10,14 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 
+# -DHONGSIM_SANITIZE=ON: the whole project (library, plugins, CLI, tests) under AddressSanitizer
+# and UndefinedBehaviorSanitizer, any report fatal (scripts/sanitize.sh runs the fast tests so).
+option(HONGSIM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(HONGSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # MuJoCo 2.2.2 is the only version Debian 12 ships; the project relies on its API and
 # its lack of engine plugins (DESIGN §3), so the version is pinned.
 find_package(mujoco 2.2.2 EXACT REQUIRED)
