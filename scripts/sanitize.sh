@@ -4,10 +4,11 @@
 #   scripts/sanitize.sh [ctest options...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHONGSIM_SANITIZE=ON >/dev/null
-cmake --build build-asan -j"$(nproc)"
-# MuJoCo's and Ceres's own allocations are not instrumented; leaks at exit are not what this
-# checks (detect_leaks=0), every other report is fatal.
+# Leaks at exit are not what this checks (detect_leaks=0: libgfortran, under Ceres, leaks a few
+# bytes at start-up, and the build's test discovery runs the test binary); every other report
+# is fatal.
 export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHONGSIM_SANITIZE=ON >/dev/null
+cmake --build build-asan -j"$(nproc)"
 ctest --test-dir build-asan -L fast --output-on-failure -j"$(nproc)" "$@"

@@ -19,3 +19,7 @@ gtest_discover_tests(hongsim_tests
 # The sweep's tests run jobs through the CLI itself.
 add_dependencies(hongsim_tests hongsim)
 target_compile_definitions(hongsim_tests PRIVATE HONGSIM_EXECUTABLE="$<TARGET_FILE:hongsim>")
+# Under the sanitizers AddressSanitizer owns malloc: the counting allocator is left out.
+if(HONGSIM_SANITIZE)
+  target_compile_definitions(hongsim_tests PRIVATE HONGSIM_NO_ALLOC_COUNTER)
+endif()

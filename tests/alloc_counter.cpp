@@ -40,6 +40,10 @@ void* counted_new_aligned(std::size_t size, std::align_val_t align) {
 }
 }  // namespace
 
+// Under the sanitizers (HONGSIM_SANITIZE) AddressSanitizer owns the allocator: no replacement,
+// the counts stay 0 (the no-allocation tests prove nothing there) and allocation_counter_works()
+// says so (its self-test skips).
+#ifndef HONGSIM_NO_ALLOC_COUNTER
 // ---- global operator new / delete ---------------------------------------------------------
 void* operator new(std::size_t size) { return counted_new(size); }
 void* operator new[](std::size_t size) { return counted_new(size); }
@@ -92,6 +96,7 @@ int posix_memalign(void** out, std::size_t align, std::size_t size) {
   return 0;
 }
 }  // extern "C"
+#endif  // HONGSIM_NO_ALLOC_COUNTER
 
 namespace hongsim::test {
 

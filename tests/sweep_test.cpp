@@ -185,6 +185,8 @@ TEST(Sweep, KilledSweepLeavesCompleteJobsOnlyAndResumes) {
     const std::string name = e.path().filename().string();
     if (name.size() > 5 && name.substr(name.size() - 5) == ".part") {
       ++partial;
+      // (A job killed before its process opened its files has none.)
+      if (!std::filesystem::exists(e.path() / "stdout.txt")) continue;
       const auto before = std::filesystem::last_write_time(e.path() / "stdout.txt");
       usleep(300000);
       EXPECT_EQ(std::filesystem::last_write_time(e.path() / "stdout.txt"), before) << name << " is still being written";
