@@ -256,21 +256,7 @@ AnalyticCyclic analytic_cyclic(const mjModel* m, double throttle, const Analytic
   {
     Eigen::Matrix3d Dq = D_air;
     Dq(0, 0) += k_e * k_e / r_eff;
-    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(6, 6);
-    A.topRightCorner(3, 3).setIdentity();
-    const Eigen::Matrix3d Minv = M.inverse();
-    A.bottomLeftCorner(3, 3) = -Minv * K_tot;
-    A.bottomRightCorner(3, 3) = -Minv * Dq;
-    Eigen::EigenSolver<Eigen::MatrixXd> eig(A);
-    const Eigen::Vector2d along = Eigen::Vector2d(t[0].coupling, t[1].coupling).normalized();
-    for (int k = 0; k < 6; ++k) {
-      const cd l = eig.eigenvalues()[k];
-      if (l.imag() <= 0) continue;
-      const Eigen::VectorXcd v = eig.eigenvectors().col(k);
-      const AnalyticLagMode mode{l.imag() / omega, -l.real() / std::abs(l)};
-      const cd on = along[0] * v[1] + along[1] * v[2], off = -along[1] * v[1] + along[0] * v[2];
-      (std::abs(on) >= std::abs(off) ? out.collective : out.differential) = mode;
-    }
+    lag_modes_of(M, Dq, K_tot, omega, t[0].coupling, t[1].coupling, out.collective, out.differential);
   }
 
   // The 1/rev forcing. The law's throttle cos(theta_est - phi) at phi = 0 and A = 1, theta = s

@@ -98,6 +98,29 @@ BladeTerms blade_terms(const AnalyticBlade& b, double angle) {
   return t;
 }
 
+void lag_modes_of(const Eigen::Matrix3d& M, const Eigen::Matrix3d& D, const Eigen::Matrix3d& K, double omega,
+                  double coupling1, double coupling2, AnalyticLagMode& collective, AnalyticLagMode& differential) {
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(6, 6);
+  A.topRightCorner(3, 3).setIdentity();
+  const Eigen::Matrix3d Minv = M.inverse();
+  A.bottomLeftCorner(3, 3) = -Minv * K;
+  A.bottomRightCorner(3, 3) = -Minv * D;
+  Eigen::EigenSolver<Eigen::MatrixXd> eig(A);
+  // Collective: the blades move along the hub-coupling vector (C_1, C_2), so they turn the hub;
+  // differential: across it, the hub still. (By the shape, not the hub's share, which a heavy
+  // hub makes vanish for both.)
+  const Eigen::Vector2d c(coupling1, coupling2);
+  const Eigen::Vector2d along = c.norm() > 0 ? Eigen::Vector2d(c.normalized()) : Eigen::Vector2d(M_SQRT1_2, M_SQRT1_2);
+  for (int k = 0; k < 6; ++k) {
+    const std::complex<double> l = eig.eigenvalues()[k];
+    if (l.imag() <= 0) continue;
+    const Eigen::VectorXcd v = eig.eigenvectors().col(k);
+    const AnalyticLagMode mode{l.imag() / omega, -l.real() / std::abs(l)};
+    const std::complex<double> on = along[0] * v[1] + along[1] * v[2], off = -along[1] * v[1] + along[0] * v[2];
+    (std::abs(on) >= std::abs(off) ? collective : differential) = mode;
+  }
+}
+
 AnalyticLagModes analytic_lag_modes(const AnalyticRotor& rotor, double omega) {
   AnalyticLagModes out{};
   // Centrifugal equilibrium: dJ_z/db = 0 (Newton from b = 0; J_z has its maximum there for a
@@ -124,28 +147,7 @@ AnalyticLagModes analytic_lag_modes(const AnalyticRotor& rotor, double omega) {
     D(1 + i, 1 + i) = rotor.blades[i].damping;
     K(1 + i, 1 + i) = -0.5 * omega * omega * t[i].ddj_z;
   }
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(6, 6);
-  A.topRightCorner(3, 3).setIdentity();
-  const Eigen::Matrix3d Minv = M.inverse();
-  A.bottomLeftCorner(3, 3) = -Minv * K;
-  A.bottomRightCorner(3, 3) = -Minv * D;
-  Eigen::EigenSolver<Eigen::MatrixXd> eig(A);
-  for (int k = 0; k < 6; ++k) {
-    const std::complex<double> l = eig.eigenvalues()[k];
-    if (l.imag() <= 0) continue;
-    const Eigen::VectorXcd v = eig.eigenvectors().col(k);
-    const AnalyticLagMode mode{l.imag() / omega, -l.real() / std::abs(l)};
-    // Collective: the blades move along the hub-coupling vector (C_1, C_2), so they turn the hub;
-    // differential: across it, the hub still. (By the shape, not the hub's share, which a heavy
-    // hub makes vanish for both.)
-    const Eigen::Vector2d c(t[0].coupling, t[1].coupling);
-    const Eigen::Vector2d along = c.norm() > 0 ? Eigen::Vector2d(c.normalized()) : Eigen::Vector2d(M_SQRT1_2, M_SQRT1_2);
-    const std::complex<double> on = along[0] * v[1] + along[1] * v[2], off = -along[1] * v[1] + along[0] * v[2];
-    if (std::abs(on) >= std::abs(off))
-      out.collective = mode;
-    else
-      out.differential = mode;
-  }
+  lag_modes_of(M, D, K, omega, t[0].coupling, t[1].coupling, out.collective, out.differential);
   const double k1 = K(1, 1), i1 = M(1, 1), c1 = D(1, 1);
   const double wn = std::sqrt(k1 / i1), zeta = c1 / (2 * std::sqrt(k1 * i1));
   out.hub_held = {wn * std::sqrt(1 - zeta * zeta) / omega, zeta};

@@ -60,4 +60,9 @@ struct AnalyticLagModes {
 };
 AnalyticLagModes analytic_lag_modes(const AnalyticRotor& rotor, double omega_rad_s);
 
+// The lead-lag modes of M q'' + D q' + K q = 0, q = (hub angle, b1, b2), named by their shape
+// against the blades' hub couplings (shared with stand/analytic_cyclic.h).
+void lag_modes_of(const Eigen::Matrix3d& M, const Eigen::Matrix3d& D, const Eigen::Matrix3d& K, double omega_rad_s,
+                  double coupling1, double coupling2, AnalyticLagMode& collective, AnalyticLagMode& differential);
+
 }  // namespace hongsim
