@@ -27,6 +27,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Ceres REQUIRED)  # gap workflow: simulator-in-the-loop fits (libceres-dev)
+find_package(tinyxml2 REQUIRED)  # the quasi_steady rotor's MJCF, generated (libtinyxml2-dev)
 
 # Flight-software plugins (shared libraries loaded by name); sets HONGSIM_PLUGIN_DIR.
 add_subdirectory(plugins)
@@ -42,7 +43,7 @@ file(GLOB_RECURSE HONGSIM_LIB_SOURCES CONFIGURE_DEPENDS
 add_library(hongsim_core STATIC ${HONGSIM_LIB_SOURCES})
 target_include_directories(hongsim_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(hongsim_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp
-  nlohmann_json::nlohmann_json Threads::Threads Ceres::ceres ${CMAKE_DL_LIBS})
+  nlohmann_json::nlohmann_json Threads::Threads Ceres::ceres tinyxml2::tinyxml2 ${CMAKE_DL_LIBS})
 target_compile_definitions(hongsim_core PUBLIC
   HONGSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HONGSIM_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(hongsim_core PRIVATE HONGSIM_PLUGIN_DIR="${HONGSIM_PLUGIN_DIR}")

@@ -15,6 +15,7 @@ PACKAGES=(
   gnuplot-nox                       # PNG plots (pngcairo terminal)
   libceres-dev                      # gap workflow: nonlinear least squares and covariances
   slurm-wlm munge                   # hongsim sweep --backend slurm, and its single-node test
+  libtinyxml2-dev                   # the quasi_steady rotor's model, generated from the MJCF
 )
 
 missing=()

@@ -141,15 +141,20 @@ class StandCase final : public BenchCase {
 // airframe aerodynamics), timed from flight time 2.5 s, when the vehicle is on the path.
 class Figure8Case final : public BenchCase {
  public:
-  explicit Figure8Case(const std::string& actuation)
-      : name_("figure8_" + actuation),
-        scenario_(load_scenario(std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios" / (name_ + ".yaml"))),
+  Figure8Case(const std::string& actuation, const std::string& rotor_model)
+      : name_("figure8_" + actuation + (rotor_model == "quasi_steady" ? "_quasi_steady" : "")),
+        scenario_(load_scenario(std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios" / ("figure8_" + actuation + ".yaml"),
+                                {"rotor_model=" + rotor_model})),
         rig_(std::make_unique<FlightRig>(scenario_, scenario_.seed)) {}
   Simulation& sim() override { return rig_->sim(); }
   const char* name() const override { return name_.c_str(); }
-  std::string mjcf() const override { return "mjcf/hong_he.xml"; }
+  std::string mjcf() const override {
+    return scenario_.rotor_model == "quasi_steady" ? "mjcf/hong_he.xml, quasi_steady rotor (sim/quasi_steady_model.h)"
+                                                   : "mjcf/hong_he.xml";
+  }
   std::string driver() const override {
-    return "scenarios/" + name_ + ".yaml flown closed loop by FlightRig (as hongsim run: " + scenario_.actuation +
+    return "scenarios/figure8_" + scenario_.actuation + ".yaml (rotor_model " + scenario_.rotor_model +
+           ") flown closed loop by FlightRig (as hongsim run: " + scenario_.actuation +
            " mixer plugin, PX4-style controllers at their rates); timed from flight time 2.5 s; effects_off and "
            "bare replay 0.2 s from the same state each chunk (without thrust the vehicle falls)";
   }
@@ -165,7 +170,23 @@ class Figure8Case final : public BenchCase {
   std::unique_ptr<FlightRig> rig_;
 };
 
-const std::array<const char*, 4> kBenchModels = {"stand", "hong_he", "figure8_sea", "figure8_cea"};
+const std::array<const char*, 5> kBenchModels = {"stand", "hong_he", "figure8_sea", "figure8_cea",
+                                                 "figure8_sea_quasi_steady"};
+constexpr const char* kQuasiSteadySuffix = "_quasi_steady";
+constexpr double kQuasiSteadyRtfRatioMin = 30;  // issue 15: the reduced rotor against the blade-resolved one
+
+bool is_quasi_steady(const std::string& name) {
+  const std::string suffix = kQuasiSteadySuffix;
+  return name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// The blade-resolved row a quasi_steady row is measured against (null if not in this run).
+const BenchResult* blade_resolved_row(const std::vector<BenchResult>& results, const std::string& name) {
+  const std::string base = name.substr(0, name.size() - std::string(kQuasiSteadySuffix).size());
+  for (const BenchResult& r : results)
+    if (r.name == base && r.effects.steps) return &r;
+  return nullptr;
+}
 
 void check_known(const std::string& name) {
   std::string known;
@@ -180,7 +201,9 @@ std::unique_ptr<BenchCase> make_case(const std::string& name, const BenchOptions
   check_known(name);
   if (name == "stand") return std::make_unique<StandCase>(o);
   if (name == "hong_he") return std::make_unique<HongHeCase>(o);
-  return std::make_unique<Figure8Case>(name.substr(std::string("figure8_").size()));
+  std::string actuation = name.substr(std::string("figure8_").size());
+  if (is_quasi_steady(name)) actuation.resize(actuation.size() - std::string(kQuasiSteadySuffix).size());
+  return std::make_unique<Figure8Case>(actuation, is_quasi_steady(name) ? "quasi_steady" : "blade_resolved");
 }
 
 // The timed loops. Kept free of anything but the stepping itself. Returns the number of
@@ -396,25 +419,34 @@ std::vector<BenchResult> run_bench(const BenchOptions& o) {
 }
 
 void print_bench_table(const std::vector<BenchResult>& results) {
-  std::printf("%-12s %-8s %-12s %9s %9s %9s %9s %11s %8s %8s\n", "model", "dt_s", "mode", "steps",
+  std::printf("%-24s %-8s %-12s %9s %9s %9s %9s %11s %8s %8s\n", "model", "dt_s", "mode", "steps",
               "us/step", "best_us", "cpu_us", "steps/s", "RTF", "ratio");
   for (const BenchResult& r : results) {
     const BenchModeResult* modes[kModes] = {&r.effects, &r.effects_off, &r.bare};
     for (int mode = 0; mode < kModes; ++mode) {
       const BenchModeResult& mr = *modes[mode];
       if (mr.steps == 0) continue;
-      std::printf("%-12s %-8.1e %-12s %9ld %9.3f %9.3f %9.3f %11.0f %8.2f %8.3f\n", r.name.c_str(), r.dt,
+      std::printf("%-24s %-8.1e %-12s %9ld %9.3f %9.3f %9.3f %11.0f %8.2f %8.3f\n", r.name.c_str(), r.dt,
                   mode_name(mode), mr.steps, mr.us_per_step(), mr.best_chunk_us,
                   1e6 * mr.cpu_s / mr.steps, mr.steps_per_s(), mr.rtf(),
                   r.bare.steps ? mr.us_per_step() / r.bare.us_per_step() : 0.0);
     }
-    std::printf("%-12s peak RSS %.1f MB; ngeom %d (%d collidable), nbody %d, nv %d, nefc %d, ncon %d; "
+    std::printf("%-24s peak RSS %.1f MB; ngeom %d (%d collidable), nbody %d, nv %d, nefc %d, ncon %d; "
                 "collision skipped on %.1f %% of steps\n",
                 r.name.c_str(), r.peak_rss_mb, r.ngeom, r.ngeom_collidable, r.nbody, r.nv, r.nefc,
                 r.ncon, 100 * r.collision_skipped_fraction);
   }
+  for (const BenchResult& r : results) {
+    const BenchResult* blade = is_quasi_steady(r.name) ? blade_resolved_row(results, r.name) : nullptr;
+    if (blade && r.effects.steps)
+      std::printf("%s target (issue 15): RTF %.1f = %.1fx %s's (>= %.0f: %s); thread CPU per simulated second "
+                  "%.1fx less\n",
+                  r.name.c_str(), r.effects.rtf(), r.effects.rtf() / blade->effects.rtf(), blade->name.c_str(),
+                  kQuasiSteadyRtfRatioMin, r.effects.rtf() / blade->effects.rtf() >= kQuasiSteadyRtfRatioMin ? "yes" : "NO",
+                  (blade->effects.cpu_s / blade->effects.sim_s) / (r.effects.cpu_s / r.effects.sim_s));
+  }
   for (const BenchResult& r : results)
-    if (r.name.rfind("figure8_", 0) == 0 && r.effects.steps && r.bare.steps)
+    if (r.name.rfind("figure8_", 0) == 0 && !is_quasi_steady(r.name) && r.effects.steps && r.bare.steps)
       std::printf("%s targets (issue 3): RTF %.2f (>= 8: %s), overhead %.3f (<= 1.5: %s)\n", r.name.c_str(),
                   r.effects.rtf(), r.effects.rtf() >= 8 ? "yes" : "NO", r.overhead_ratio(),
                   r.overhead_ratio() <= 1.5 ? "yes" : "NO");
@@ -465,7 +497,14 @@ void write_bench_json(const std::vector<BenchResult>& results, const BenchOption
                   {"rotor_thrust_n", r.rotor_thrust_n},
                   {"peak_rss", "process peak (getrusage ru_maxrss) after this model's runs; "
                                "models run in the listed order"}};
-    if (r.name.rfind("figure8_", 0) == 0)
+    if (const BenchResult* blade = is_quasi_steady(r.name) ? blade_resolved_row(results, r.name) : nullptr) {
+      const double ratio = r.effects.rtf() / blade->effects.rtf();
+      j["targets"] = {{"against", blade->name},
+                      {"rtf_ratio", ratio},
+                      {"cpu_ratio", (blade->effects.cpu_s / blade->effects.sim_s) / (r.effects.cpu_s / r.effects.sim_s)},
+                      {"rtf_ratio_min", kQuasiSteadyRtfRatioMin},
+                      {"met", ratio >= kQuasiSteadyRtfRatioMin}};
+    } else if (r.name.rfind("figure8_", 0) == 0 && !is_quasi_steady(r.name))
       j["targets"] = {{"rtf_min", 8.0},
                       {"overhead_ratio_max", 1.5},
                       {"met", r.effects.rtf() >= 8.0 && r.overhead_ratio() <= 1.5}};

@@ -19,7 +19,7 @@
 namespace hongsim {
 
 struct BenchOptions {
-  std::vector<std::string> models = {"stand", "hong_he", "figure8_sea"};
+  std::vector<std::string> models = {"stand", "hong_he", "figure8_sea", "figure8_sea_quasi_steady"};
   double seconds = 3.0;          // wall time per mode and model
   long steps = 0;                // > 0: exactly this many timed steps per mode, one chunk
                                  // (repeatable runs under callgrind); seconds is ignored

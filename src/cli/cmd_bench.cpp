@@ -15,7 +15,7 @@ void add_bench_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "Real-time factor of the test stand and of Hong He with all effects on "
                                           "vs bare mj_step on the same model (single thread); writes bench.json");
   struct Args {
-    std::string out = "out/bench", models = "stand,hong_he,figure8_sea", modes = "effects,effects_off,bare";
+    std::string out = "out/bench", models = "stand,hong_he,figure8_sea,figure8_sea_quasi_steady", modes = "effects,effects_off,bare";
     BenchOptions o;
     bool no_render = false, no_gap = false;
   };
@@ -23,7 +23,7 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--out", args->out, "output directory (bench.json)")->capture_default_str();
   cmd->add_option("--seconds", args->o.seconds, "wall time per stepping mode and model")
       ->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--models", args->models, "comma-separated: stand, hong_he, figure8_sea, figure8_cea")->capture_default_str();
+  cmd->add_option("--models", args->models, "comma-separated: stand, hong_he, figure8_sea, figure8_cea, figure8_sea_quasi_steady")->capture_default_str();
   cmd->add_option("--steps", args->o.steps,
                   "exactly N timed steps per mode in one chunk instead of --seconds (for callgrind)")
       ->check(CLI::PositiveNumber);

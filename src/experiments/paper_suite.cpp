@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -179,8 +180,11 @@ PaperResult run_paper_suite(const PaperOptions& o) {
     for (const auto& f : {c.sea, c.cea, c.reference})
       if (!f.empty() && seen.insert(f.string()).second) files.push_back(f);
   // Load everything first: a bad scenario fails before any simulation time is spent.
+  std::vector<std::string> overrides = o.overrides;
+  if (!o.rotor_model.empty()) overrides.push_back("rotor_model=" + o.rotor_model);
   std::vector<Scenario> scenarios;
-  for (const auto& f : files) scenarios.push_back(load_scenario(f, o.overrides));
+  for (const auto& f : files) scenarios.push_back(load_scenario(f, overrides));
+  const auto started = std::chrono::steady_clock::now();
 
   result.runs.resize(scenarios.size());
   Progress progress("hongsim paper", static_cast<int>(scenarios.size()), o.quiet);
@@ -200,6 +204,7 @@ PaperResult run_paper_suite(const PaperOptions& o) {
     }
     progress.advance();
   });
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
   std::map<std::string, const RunResult*> by_file;
   for (std::size_t i = 0; i < files.size(); ++i) by_file[files[i].string()] = &result.runs[i];
@@ -257,9 +262,12 @@ PaperResult run_paper_suite(const PaperOptions& o) {
     if (!d.empty()) deflection[name] = {d[static_cast<std::size_t>(0.95 * (d.size() - 1))], d.back()};
   }
   nlohmann::json saturation, p95 = nlohmann::json::object(), peak = nlohmann::json::object(),
-                             failures = nlohmann::json::object();
+                             failures = nlohmann::json::object(), metrics = nlohmann::json::object();
   for (const auto& r : result.runs) {
     saturation[r.name] = r.elevon_saturated_fraction;
+    metrics[r.name] = nlohmann::json::object();
+    for (const auto& m : r.metrics)
+      metrics[r.name][m.id] = std::isfinite(m.value) ? nlohmann::json(m.value) : nlohmann::json(nullptr);
     if (deflection.count(r.name)) {
       p95[r.name] = deflection.at(r.name).p95_deg;
       peak[r.name] = deflection.at(r.name).max_deg;
@@ -267,7 +275,9 @@ PaperResult run_paper_suite(const PaperOptions& o) {
     if (!r.error.empty()) failures[r.name] = r.error;
   }
   io::write_json(o.out_dir / "paper.json",
-                 {{"comparisons", comparisons}, {"elevon_saturated_fraction", saturation},
+                 {{"rotor_model", o.rotor_model.empty() ? "as_scenarios" : o.rotor_model},
+                  {"wall_time_s", result.wall_time_s}, {"metrics", metrics},
+                  {"comparisons", comparisons}, {"elevon_saturated_fraction", saturation},
                   {"elevon_command_p95_deg", p95}, {"elevon_command_max_deg", peak}, {"failed_runs", failures}});
 
   std::ostringstream md;

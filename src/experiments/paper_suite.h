@@ -38,6 +38,7 @@ struct PaperOptions {
   std::filesystem::path index = "";   // default: bundled scenarios/paper.yaml
   std::filesystem::path out_dir = "out/paper";
   std::vector<std::string> overrides; // --set, applied to every scenario
+  std::string rotor_model;            // blade_resolved | quasi_steady; "" = as each scenario says
   int threads = 2;
   bool quiet = false;
   // Optional per-scenario hook (video recording): returns an observer for that run.
@@ -48,6 +49,7 @@ struct PaperOptions {
 struct PaperResult {
   std::vector<PaperComparison> comparisons;
   std::vector<RunResult> runs;
+  double wall_time_s = 0;  // the whole suite
 };
 
 std::vector<PaperComparison> read_paper_index(const std::filesystem::path& index);

@@ -31,16 +31,18 @@ double prandtl_tip_loss(double x, double lambda) {
 }  // namespace
 
 BladeElementRotor::BladeElementRotor(const mjModel* m, StateLayout& layout)
-    : rotors_(find_rotors(m)),
+    : RotorAero(find_rotors(m), param(m, "blade_element.tip_radius")),
       polar_(AirfoilPolarParams::from_model(m, "blade_element")),
       rho_(param(m, "air.density")),
-      radius_(param(m, "blade_element.tip_radius")),
       aero_on_(effect_enabled(m, "blade_element")),
       inflow_on_(effect_enabled(m, "induced_inflow")),
       ground_on_(effect_enabled(m, "rotor_ground_effect")),
       inflow_model_(static_cast<InflowModel>(param(m, "induced_inflow.model"))),
       min_height_ratio_(param(m, "rotor_ground_effect.min_height_ratio")) {
   if (rotors_.empty()) throw std::runtime_error("blade_element: model has no rotor1_hub");
+  for (const RotorRef& r : rotors_)
+    if (!r.has_blades)
+      throw std::runtime_error("blade_element: rotor" + std::to_string(r.index) + " has no blades (a quasi_steady model)");
   const int n = static_cast<int>(param(m, "blade_element.n_elements"));
   const double r0 = param(m, "blade_element.root_radius");
   const double c0 = param(m, "blade_element.chord_root");
@@ -210,7 +212,7 @@ void BladeElementRotor::step(const mjModel* m, mjData* d, const StepContext& ctx
       inflow[1] = state.w_R[0];
       inflow[2] = state.w_R[1];
     }
-    double* tel = d->userdata + telemetry_offset_ + RotorAeroTelemetry::kSize * ir;
+    double* tel = telemetry_out(d, static_cast<int>(ir));
     tel[RotorAeroTelemetry::kThrust] = loads.thrust_n;
     tel[RotorAeroTelemetry::kMoment1] = loads.moment1_R[0];
     tel[RotorAeroTelemetry::kMoment1 + 1] = loads.moment1_R[1];

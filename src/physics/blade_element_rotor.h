@@ -18,24 +18,12 @@
 
 #include "physics/airfoil_polar.h"
 #include "physics/induced_inflow.h"
-#include "physics/rotor_geometry.h"
-#include "sim/effect.h"
+#include "physics/rotor_aero.h"
 #include "sim/state_layout.h"
 
 namespace hongsim {
 
-// Per-rotor quantities the effect publishes in d->userdata every step (for logs, the stand
-// and tests). Offsets relative to RotorAeroSlots::telemetry + 8 * rotor.
-struct RotorAeroTelemetry {
-  static constexpr int kThrust = 0;       // N, along the thrust axis (aerodynamic only)
-  static constexpr int kMoment1 = 1;      // 2: thrust first moment, rotor frame, N m
-  static constexpr int kShaftTorque = 3;  // N m, aerodynamic torque about the thrust axis
-  static constexpr int kInflowV0 = 4;     // m/s, induced velocity at the disc (after ground effect)
-  static constexpr int kGroundFactor = 5; // induced-velocity factor from ground effect
-  static constexpr int kSize = 8;
-};
-
-class BladeElementRotor final : public Effect {
+class BladeElementRotor final : public RotorAero {
  public:
   BladeElementRotor(const mjModel* m, StateLayout& layout);
 
@@ -43,11 +31,6 @@ class BladeElementRotor final : public Effect {
   void reset(const mjModel* m, mjData* d) const override;
   void step(const mjModel* m, mjData* d, const StepContext& ctx) const override;
 
-  const std::vector<RotorRef>& rotors() const { return rotors_; }
-  double radius() const { return radius_; }
-  const double* telemetry(const mjData* d, int rotor) const {
-    return d->userdata + telemetry_offset_ + RotorAeroTelemetry::kSize * rotor;
-  }
   InflowState inflow_state(const mjData* d, int rotor) const;
 
  private:
@@ -62,16 +45,15 @@ class BladeElementRotor final : public Effect {
 
   double tip_loss(int element, double lambda) const;
 
-  std::vector<RotorRef> rotors_;
   std::vector<Element> elements_;
   std::vector<double> tip_loss_table_;  // [element][lambda sample]
   AirfoilPolarTable polar_;
   std::vector<double> lift_factor_;  // per rotor: 1 - rotor_thrust_loss.fraction
-  double rho_, radius_;
+  double rho_;
   bool aero_on_, inflow_on_, ground_on_;
   InflowModel inflow_model_;
   double min_height_ratio_;
-  int inflow_offset_, telemetry_offset_;
+  int inflow_offset_;
 };
 
 }  // namespace hongsim

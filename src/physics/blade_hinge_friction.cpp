@@ -8,8 +8,10 @@ namespace hongsim {
 void apply_blade_hinge_friction(mjModel* m) {
   if (!has_param(m, "blade_hinge.frictionloss_nm")) return;
   const double friction = param(m, "blade_hinge.frictionloss_nm");
+  // The quasi_steady rotor has no hinges: its friction is the one its stand calibration had.
   for (const RotorRef& r : find_rotors(m))
-    for (const BladeRef& b : r.blades) m->dof_frictionloss[b.hinge_dof] = friction;
+    for (const BladeRef& b : r.blades)
+      if (r.has_blades) m->dof_frictionloss[b.hinge_dof] = friction;
 }
 
 }  // namespace hongsim

@@ -180,7 +180,7 @@ void add_gear(const mjModel* m, int airframe_body, double max_len, std::vector<C
 
 }  // namespace
 
-BodyAero::BodyAero(const mjModel* m, StateLayout& layout, const BladeElementRotor* rotors)
+BodyAero::BodyAero(const mjModel* m, StateLayout& layout, const RotorAero* rotors)
     : propwash_(PropwashParams::from_model(m)),
       rotors_(rotors),
       airframe_body_(require_id(m, mjOBJ_BODY, "airframe")),

@@ -30,7 +30,7 @@
 
 namespace hongsim {
 
-class BladeElementRotor;
+class RotorAero;
 
 struct BodyAeroTelemetry {
   static constexpr int kForce = 0;   // 3: total force, airframe body frame, N
@@ -61,7 +61,7 @@ struct CrossFlowSegment {
 class BodyAero final : public Effect {
  public:
   // `rotors` may be null (no slipstream then).
-  BodyAero(const mjModel* m, StateLayout& layout, const BladeElementRotor* rotors);
+  BodyAero(const mjModel* m, StateLayout& layout, const RotorAero* rotors);
 
   std::string_view name() const override { return "body_aero"; }
   void reset(const mjModel* m, mjData* d) const override;
@@ -79,7 +79,7 @@ class BodyAero final : public Effect {
  private:
   std::vector<CrossFlowSegment> segments_;
   PropwashParams propwash_;
-  const BladeElementRotor* rotors_;
+  const RotorAero* rotors_;
   int airframe_body_;
   double rho_;
   bool on_;

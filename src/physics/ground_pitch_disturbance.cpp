@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "physics/blade_element_rotor.h"
+#include "physics/rotor_aero.h"
 #include "physics/servo_effect.h"
 #include "sim/model.h"
 #include "sim/params.h"
@@ -11,7 +11,7 @@
 namespace hongsim {
 
 GroundPitchDisturbance::GroundPitchDisturbance(const mjModel* m, StateLayout& layout,
-                                               const BladeElementRotor* rotors)
+                                               const RotorAero* rotors)
     : ground_(m),
       rotors_(rotors),
       airframe_body_(require_id(m, mjOBJ_BODY, "airframe")),

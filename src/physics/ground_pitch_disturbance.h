@@ -17,11 +17,11 @@
 
 namespace hongsim {
 
-class BladeElementRotor;
+class RotorAero;
 
 class GroundPitchDisturbance final : public Effect {
  public:
-  GroundPitchDisturbance(const mjModel* m, StateLayout& layout, const BladeElementRotor* rotors);
+  GroundPitchDisturbance(const mjModel* m, StateLayout& layout, const RotorAero* rotors);
   std::string_view name() const override { return "ground_pitch_disturbance"; }
   void reset(const mjModel* m, mjData* d) const override;
   void step(const mjModel* m, mjData* d, const StepContext& ctx) const override;
@@ -30,7 +30,7 @@ class GroundPitchDisturbance final : public Effect {
 
  private:
   GroundProbe ground_;
-  const BladeElementRotor* rotors_;
+  const RotorAero* rotors_;
   std::vector<int> elevon_bodies_;
   std::vector<double> elevon_chords_;
   int airframe_body_;

@@ -28,7 +28,10 @@ std::vector<RotorRef> find_rotors(const mjModel* m) {
     r.motor_actuator = require_id(m, mjOBJ_ACTUATOR, p + "_motor");
     mju_quat2Mat(r.R_PR, m->body_quat + 4 * r.hub_body);
     mju_copy3(r.p_PR, m->body_pos + 3 * r.hub_body);
-    for (int k = 0; k < 2; ++k) {
+    // The quasi_steady rotor's model (sim/quasi_steady_model.h) has no blade bodies.
+    r.has_blades = optional_id(m, mjOBJ_BODY, p + "_blade1") >= 0;
+    for (int k = 0; k < 2 && !r.has_blades; ++k) r.blades[k] = {-1, -1, -1};
+    for (int k = 0; k < 2 && r.has_blades; ++k) {
       const std::string b = p + "_blade" + std::to_string(k + 1);
       BladeRef& blade = r.blades[k];
       blade.body = require_id(m, mjOBJ_BODY, b);

@@ -1,7 +1,8 @@
 #pragma once
 // Finds the swashplateless rotors in a model by the naming convention of mjcf/rotor.xml:
 // body rotor{i}_hub on joint rotor{i}_spin, blades rotor{i}_blade{1,2} on
-// rotor{i}_blade{k}_hinge, motor actuator rotor{i}_motor, i = 1, 2, ...
+// rotor{i}_blade{k}_hinge, motor actuator rotor{i}_motor, i = 1, 2, ... The blades are
+// optional (the quasi_steady rotor has none).
 #include <mujoco/mujoco.h>
 
 #include <vector>
@@ -21,6 +22,7 @@ struct RotorRef {
   // +1: the spin joint axis is +hub z, so the rotor (driven towards positive joint
   // velocity) turns counter-clockwise seen from the thrust side; -1: clockwise.
   double spin_sign;
+  bool has_blades;     // false in the quasi_steady rotor's model: blades[] are -1, offset 0
   double hinge_offset_m;
   double R_PR[9];     // rotor frame (hub at spin angle 0) in the parent body frame
   double p_PR[3];

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "physics/blade_element_rotor.h"
+#include "physics/rotor_aero.h"
 #include "physics/rotor_geometry.h"
 
 namespace hongsim {
@@ -26,7 +26,7 @@ SlipstreamSample RotorSlipstreams::sample(const PropwashParams& p, const double 
   return out;
 }
 
-RotorSlipstreams current_slipstreams(const mjModel* m, const mjData* d, const BladeElementRotor* rotors,
+RotorSlipstreams current_slipstreams(const mjModel* m, const mjData* d, const RotorAero* rotors,
                                      const PropwashParams& p, const WindField& wind, const double wing_normal_W[3],
                                      double rho) {
   RotorSlipstreams out;

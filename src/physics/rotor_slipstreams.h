@@ -11,7 +11,7 @@
 
 namespace hongsim {
 
-class BladeElementRotor;
+class RotorAero;
 
 struct RotorSlipstreams {
   static constexpr int kMaxRotors = 4;
@@ -27,7 +27,7 @@ struct RotorSlipstreams {
 
 // Tubes of every rotor of `rotors` (none if it is null or propwash is off). wing_normal_W: the
 // main wing's normal (x of the airframe body), excluded from the wake skew.
-RotorSlipstreams current_slipstreams(const mjModel* m, const mjData* d, const BladeElementRotor* rotors,
+RotorSlipstreams current_slipstreams(const mjModel* m, const mjData* d, const RotorAero* rotors,
                                      const PropwashParams& p, const WindField& wind, const double wing_normal_W[3],
                                      double rho);
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "physics/blade_element_rotor.h"
+#include "physics/rotor_aero.h"
 #include "physics/elevon_ground_effect.h"
 #include "physics/fast_atan2.h"
 #include "physics/held_update.h"
@@ -99,7 +99,7 @@ CentreOfPressureTable::CentreOfPressureTable(const AirfoilPolarParams& p)
         return (1 - sigma) * 0.25 + sigma * flat_plate_centre_of_pressure(a);
       }) {}
 
-WingAero::WingAero(const mjModel* m, StateLayout& layout, const BladeElementRotor* rotors)
+WingAero::WingAero(const mjModel* m, StateLayout& layout, const RotorAero* rotors)
     : ground_(m),
       propwash_(PropwashParams::from_model(m)),
       rotors_(rotors),

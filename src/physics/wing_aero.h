@@ -51,7 +51,7 @@
 
 namespace hongsim {
 
-class BladeElementRotor;
+class RotorAero;
 
 // Quantities the effect publishes in d->userdata every step (offsets from
 // WingAero::telemetry()).
@@ -93,7 +93,7 @@ struct AeroStrip {
 class WingAero final : public Effect {
  public:
   // `rotors` may be null (no rotors or no blade-element effect): no slipstream then.
-  WingAero(const mjModel* m, StateLayout& layout, const BladeElementRotor* rotors);
+  WingAero(const mjModel* m, StateLayout& layout, const RotorAero* rotors);
 
   std::string_view name() const override { return "wing_aero"; }
   void reset(const mjModel* m, mjData* d) const override;
@@ -130,7 +130,7 @@ class WingAero final : public Effect {
   std::vector<Elevon> elevons_;
   GroundProbe ground_;
   PropwashParams propwash_;
-  const BladeElementRotor* rotors_;
+  const RotorAero* rotors_;
   int airframe_body_;
   int elevon_strip0_ = 0;  // index of the first elevon strip
   double rho_;

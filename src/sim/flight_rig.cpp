@@ -13,11 +13,18 @@
 #include "sim/model.h"
 #include "sim/model_overlay.h"
 #include "sim/params.h"
+#include "sim/quasi_steady_model.h"
 
 namespace hongsim {
 
 ModelPtr scenario_model(const Scenario& s) {
-  ModelPtr model = load_model(s.model);
+  ModelPtr model;
+  if (s.rotor_model == "quasi_steady") {
+    const std::filesystem::path stand = s.rotor_from_stand.empty() ? bundled_stand_result() : s.rotor_from_stand;
+    model = load_quasi_steady_model(s.model, quasi_steady_params_from_stand(io::read_json(stand), stand.string()));
+  } else {
+    model = load_model(s.model);
+  }
   for (const auto& ov : s.overlays) apply_overlay_file(model.get(), ov);
   apply_overlay(model.get(), s.effects, s.file.string() + ": effects");
   return model;

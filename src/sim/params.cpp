@@ -58,6 +58,21 @@ std::vector<ParamSpec> build_catalog() {
       {"blade_element.cd90", 1, 1.0, 2.2, false, "flat-plate normal-force coefficient"},
       {"blade_element.tip_loss", 1, 0, 1, true, "Prandtl tip loss on/off"},
 
+      // The quasi_steady rotor's calibration (physics/quasi_steady_rotor.h), written by
+      // sim/quasi_steady_model.h from a `hongsim stand` result, never by hand.
+      sw("quasi_steady_rotor"),
+      {"quasi_steady_rotor.thrust_coeff", 3, -1, 1, false, "k_T(J) = c0 + c1 J + c2 J^2, N/(rad/s)^2"},
+      {"quasi_steady_rotor.torque_coeff", 3, -1, 1, false, "k_Q(J), N m/(rad/s)^2"},
+      {"quasi_steady_rotor.speed_rad_s", 0, 1, 1e4, false, "rad/s, abscissa of the tables below"},
+      {"quasi_steady_rotor.cyclic_gain", 0, 0, 1e3, false, "N m of moment per N m of 1/rev motor torque"},
+      {"quasi_steady_rotor.cyclic_phase_deg", 0, -360, 360, false, "deg, lag of the thrust moment behind the torque phasor"},
+      {"quasi_steady_rotor.cyclic_tau_s", 0, 1e-5, 10, false, "s, first-order lag of the moment"},
+      {"quasi_steady_rotor.thrust_loss_per_moment2", 0, -10, 10, false, "1/(N m)^2, T *= 1 - c |M|^2"},
+      {"quasi_steady_rotor.torque_rise_per_moment2", 0, -10, 10, false, "1/(N m)^2, Q *= 1 + c |M|^2"},
+      {"quasi_steady_rotor.cyclic_gain_per_J", 1, -100, 100, false, "relative gain change per inflow ratio"},
+      {"quasi_steady_rotor.cyclic_phase_deg_per_J", 1, -1e4, 1e4, false, "deg per inflow ratio"},
+      {"quasi_steady_rotor.mean_tau_s", 1, 1e-5, 10, false, "s, the estimator's mean-torque lag"},
+
       sw("induced_inflow"),
       {"induced_inflow.model", 1, 1, 2, true, "1 uniform momentum, 2 Pitt-Peters dynamic"},
 

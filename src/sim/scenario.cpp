@@ -87,6 +87,15 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
     if (!std::filesystem::exists(s.mixer_from_stand))
       r.fail(r.get("mixer_from_stand"), "stand result not found: " + s.mixer_from_stand.string());
   }
+  s.rotor_model = r.text("rotor_model", "blade_resolved", {"blade_resolved", "quasi_steady"});
+  if (r.has("rotor_from_stand")) {
+    const std::filesystem::path given = r.text("rotor_from_stand", "");
+    s.rotor_from_stand = given.is_absolute() || std::filesystem::exists(dir / given) ? dir / given : given;
+    if (!std::filesystem::exists(s.rotor_from_stand))
+      r.fail(r.get("rotor_from_stand"), "stand result not found: " + s.rotor_from_stand.string());
+    if (s.rotor_model != "quasi_steady")
+      r.fail(r.get("rotor_from_stand"), "calibrates the quasi_steady rotor: needs rotor_model: quasi_steady");
+  }
   s.control = number_map(r, "control");
   if (r.has("estimator")) {
     MapReader e(r.get("estimator"), f, "estimator");

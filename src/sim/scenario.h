@@ -70,6 +70,11 @@ struct Scenario {
   // `hongsim stand` output (stand.json): its K_a and gamma0 at the throttle nearest hover
   // replace the MJCF's mixer.K_a / mixer.gamma0_deg (the scenario's `mixer:` still wins).
   std::filesystem::path mixer_from_stand;
+  // The rotor model (DESIGN §10): blade_resolved (the jointed hubs) or quasi_steady (the
+  // mixer's own assumptions, sim/quasi_steady_model.h), calibrated by the `hongsim stand`
+  // result rotor_from_stand (default: the bundled mjcf/stand.json).
+  std::string rotor_model = "blade_resolved";
+  std::filesystem::path rotor_from_stand;
   std::map<std::string, double> control;       // PX4 parameter overrides
   EstimatorParams estimator;                   // `estimator:` (mocap/EKF stand-in noise)
   std::string control_mode = "position";       // position | attitude

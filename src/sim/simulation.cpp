@@ -13,6 +13,7 @@
 #include "physics/ground_pitch_disturbance.h"
 #include "physics/mass_error.h"
 #include "physics/powertrain.h"
+#include "physics/quasi_steady_rotor.h"
 #include "physics/rotor_geometry.h"
 #include "physics/servo_effect.h"
 #include "physics/wing_aero.h"
@@ -42,7 +43,13 @@ Simulation::Simulation(ModelPtr model, std::string name)
     auto powertrain = std::make_unique<Powertrain>(m, layout_, throttle_slot_);
     powertrain_ = powertrain.get();
     effects_.push_back(std::move(powertrain));
-    auto aero = std::make_unique<BladeElementRotor>(m, layout_);
+    // The rotor model (DESIGN §10): blade_resolved unless the model is a generated
+    // quasi_steady one (sim/quasi_steady_model.h), which carries its calibration.
+    std::unique_ptr<RotorAero> aero;
+    if (has_effect_params(m, "quasi_steady_rotor"))
+      aero = std::make_unique<QuasiSteadyRotor>(m, layout_);
+    else
+      aero = std::make_unique<BladeElementRotor>(m, layout_);
     rotor_aero_ = aero.get();
     effects_.push_back(std::move(aero));
   }

@@ -20,7 +20,7 @@
 
 namespace hongsim {
 
-class BladeElementRotor;
+class RotorAero;
 class Powertrain;
 class ServoEffect;
 
@@ -80,7 +80,7 @@ class Simulation {
   bool explicit_damping() const { return explicit_damping_; }
   double damping_ratio() const { return damping_ratio_; }  // max over dofs of h b / M_ii at qpos0
 
-  const BladeElementRotor& rotor_aero() const { return *rotor_aero_; }
+  const RotorAero& rotor_aero() const { return *rotor_aero_; }
   const Powertrain& powertrain() const { return *powertrain_; }
   const ServoEffect* servos() const { return servos_; }  // null on models without elevons
   const StateLayout& layout() const { return layout_; }
@@ -92,7 +92,7 @@ class Simulation {
   std::string name_;
   StateLayout layout_;
   std::vector<std::unique_ptr<Effect>> effects_;
-  const BladeElementRotor* rotor_aero_ = nullptr;
+  const RotorAero* rotor_aero_ = nullptr;
   const Powertrain* powertrain_ = nullptr;
   const ServoEffect* servos_ = nullptr;
   UniformWind still_air_;

@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "stand/quasi_steady_calibration.h"
 #include "stand/stand_report.h"
 #include "stand/stand_sweep.h"
 
@@ -55,7 +56,8 @@ nlohmann::json stand_json(const StandSweepResult& r) {
     json inflow = json::array();
     for (const InflowResult& f : t.inflow)
       inflow.push_back({{"v_axial", f.v_axial}, {"K_a_Nm", f.k_a}, {"gamma0_deg", f.gamma0_deg},
-                        {"thrust_N", f.thrust_n}, {"speed_rad_s", f.speed_rad_s}});
+                        {"thrust_N", f.thrust_n}, {"speed_rad_s", f.speed_rad_s},
+                        {"shaft_torque_Nm", f.shaft_torque_n_m}});
     json amps = json::array(), phases = json::array();
     for (const auto& p : t.amplitude_sweep) {
       json j = measurement(p.m);
@@ -104,6 +106,7 @@ nlohmann::json stand_json(const StandSweepResult& r) {
   for (const ThrottleResult& t : r.throttles)
     if (std::fabs(t.thrust_fraction - 1.0) < 1e-9)
       doc["emergence"]["moment_Nm_at_hover_A01"] = t.at_amplitude(0.1).moment_n_m;
+  if (r.quasi_steady) doc["quasi_steady"] = quasi_steady_json(*r.quasi_steady);
   return doc;
 }
 

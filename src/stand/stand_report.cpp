@@ -8,6 +8,7 @@
 #include "io/atomic_file.h"
 #include "io/json_file.h"
 #include "io/plot.h"
+#include "stand/quasi_steady_calibration.h"
 
 namespace hongsim {
 namespace {
@@ -292,6 +293,28 @@ void write_stand_outputs(const StandSweepResult& r, const StandSweepOptions& o,
   md << "\nLargest dt within 2 % (K_a) and 2 deg (gamma0) of its half-dt result: "
      << (r.converged_dt > 0 ? fmt(r.converged_dt * 1e6, 0) + " us" : std::string("none in the list"))
      << "; the models use " << fmt(r.dt * 1e6, 0) << " us.\n";
+
+  if (r.quasi_steady) {
+    const QuasiSteadyCalibration& q = *r.quasi_steady;
+    md << "\n## The quasi_steady rotor, calibrated on this stand\n\n"
+       << "The mixer's own model of the rotor as a fidelity level (physics/quasi_steady_rotor.h, "
+          "stand/quasi_steady_calibration.h): blades lumped into the hub, thrust and torque maps, the moment "
+       << "from the 1/rev part of the motor torque with the collective lag mode's time constant, at a "
+       << fmt(q.timestep_s * 1e3, 1) << " ms step. Blade-resolved / quasi-steady at every calibrated point:\n\n"
+       << "| C | v (m/s) | thrust (N) | speed (rad/s) | K_a (N m) | gamma0 (deg) |\n|---|---|---|---|---|---|\n";
+    auto rows = [&](const std::vector<QuasiSteadyPoint>& points) {
+      for (const QuasiSteadyPoint& p : points)
+        md << "| " << fmt(p.throttle) << " | " << fmt(p.v_axial_m_s, 0) << " | " << fmt(p.thrust_blade_n, 2) << " / "
+           << fmt(p.thrust_n, 2) << " | " << fmt(p.speed_blade_rad_s, 1) << " / " << fmt(p.speed_rad_s, 1) << " | "
+           << fmt(p.k_a_blade_n_m, 2) << " / " << fmt(p.k_a_n_m, 2) << " | " << fmt(p.gamma0_blade_deg, 1) << " / "
+           << fmt(p.gamma0_deg, 1) << " |\n";
+    };
+    rows(q.check);
+    md << "\nThe same calibration at half the step (" << fmt(q.half_timestep_s * 1e3, 2)
+       << " ms), still air: what the larger step costs.\n\n"
+       << "| C | v (m/s) | thrust (N) | speed (rad/s) | K_a (N m) | gamma0 (deg) |\n|---|---|---|---|---|---|\n";
+    rows(q.check_half_dt);
+  }
 
   md << "\n## Plots\n\n![moment vs amplitude](moment_vs_amplitude.png)\n![thrust vs amplitude](thrust_vs_amplitude.png)\n"
         "![direction vs phase](moment_direction_vs_phase.png)\n![K_a and gamma0](calibration_vs_throttle_and_inflow.png)\n";

@@ -141,8 +141,9 @@ StandMeasurement StandRig::measure(const StandPoint& p) {
 
   const Powertrain& power = sim_.powertrain();
   const int hinge1 = rotor_.blades[0].hinge_qpos, hinge2 = rotor_.blades[1].hinge_qpos;
+  const bool hinges = rotor_.has_blades;  // not in the quasi_steady rotor
   double force[3] = {0, 0, 0}, torque[3] = {0, 0, 0};
-  double speed = 0, motor_i = 0, battery_i = 0, peak = 0, hmin = 1e9, hmax = -1e9;
+  double speed = 0, motor_i = 0, battery_i = 0, peak = 0, hmin = hinges ? 1e9 : 0, hmax = hinges ? -1e9 : 0;
   long n = 0;
   while (std::floor(rotor_angle() / rev) - start_turns < options_.revolutions) {
     step(p);
@@ -153,9 +154,11 @@ StandMeasurement StandRig::measure(const StandPoint& p) {
     speed += d->qvel[rotor_.spin_dof];
     motor_i += power.motor_current(d, 0);
     battery_i += power.battery_current(d);
-    peak = std::max({peak, std::fabs(d->qpos[hinge1]), std::fabs(d->qpos[hinge2])});
-    hmin = std::min(hmin, d->qpos[hinge1]);
-    hmax = std::max(hmax, d->qpos[hinge1]);
+    if (hinges) {
+      peak = std::max({peak, std::fabs(d->qpos[hinge1]), std::fabs(d->qpos[hinge2])});
+      hmin = std::min(hmin, d->qpos[hinge1]);
+      hmax = std::max(hmax, d->qpos[hinge1]);
+    }
     ++n;
   }
   // Sensor frame -> world; the load cell reads what the stand exerts on the rotor

@@ -68,6 +68,7 @@ class StandRig {
   void shift_rotor_angle(double delta_rad);
   double rotor_angle_rad() const { return rotor_angle(); }  // true angle of blade 1, unwrapped
   double rotor_speed_rad_s() const;                         // true, positive in the spin direction
+  double spin_sign() const { return rotor_.spin_sign; }     // +1: counter-clockwise seen from the thrust side
   double estimated_speed_rad_s() const { return estimator_.speed_rad_s(); }  // the law's, from the encoder
   double applied_throttle_command() const { return sim_.throttle(0); }  // what the law sent the ESC
   Simulation& simulation() { return sim_; }

@@ -9,6 +9,7 @@
 #include "sim/params.h"
 #include "sim/progress.h"
 #include "stand/parallel_jobs.h"
+#include "stand/quasi_steady_calibration.h"
 #include "stand/rotor_design.h"
 
 namespace hongsim {
@@ -176,10 +177,12 @@ StandSweepResult run_stand_sweep(const StandSweepOptions& o) {
         tr.k_a = fit_amplitudes(tr.amplitude_sweep, o.linear_max_amplitude);
         tr.phase = fit_phase(tr.phase_sweep, r.spin_sign);
         const StandMeasurement& still = tr.at_amplitude(0);
-        tr.inflow[job % n_inflow] = {0, tr.k_a.slope, tr.phase.gamma0_deg, still.thrust_n, still.speed_rad_s};
+        tr.inflow[job % n_inflow] = {0, tr.k_a.slope, tr.phase.gamma0_deg, still.thrust_n, still.speed_rad_s,
+                                      still.shaft_torque_n_m};
       } else {
         const CyclicFit f = fit_cyclic(rig, o, tr.throttle, v, 0, r.spin_sign, progress);
-        tr.inflow[job % n_inflow] = {v, f.k_a, f.gamma0_deg, f.still.thrust_n, f.still.speed_rad_s};
+        tr.inflow[job % n_inflow] = {v, f.k_a, f.gamma0_deg, f.still.thrust_n, f.still.speed_rad_s,
+                                      f.still.shaft_torque_n_m};
       }
     } else if (job < n_sweep_jobs + n_dt) {
       const double dt = o.convergence_dts[job - n_sweep_jobs];
@@ -259,6 +262,7 @@ StandSweepResult run_stand_sweep(const StandSweepOptions& o) {
       if (ok && c.dt > r.converged_dt) r.converged_dt = c.dt;
     }
   }
+  if (o.quasi_steady) r.quasi_steady = std::make_shared<const QuasiSteadyCalibration>(calibrate_quasi_steady(r, o));
   return r;
 }
 

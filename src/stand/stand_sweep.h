@@ -5,6 +5,7 @@
 // runs the dt convergence study. The results carry everything the hinge-dynamics validation
 // report needs.
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -32,6 +33,7 @@ struct StandSweepOptions {
   double incidence_speed_m_s = 9.6, incidence_deg = 25;
   std::vector<double> convergence_dts{4e-4, 2e-4, 1e-4, 5e-5, 2.5e-5};
   StandOptions rig;
+  bool quasi_steady = true;  // calibrate the quasi_steady rotor on the result
   int threads = 2;
   bool quiet = false;
 };
@@ -47,7 +49,7 @@ LinearFit fit_through_origin(const std::vector<double>& x, const std::vector<dou
 struct PhaseFit { double gamma0_deg, rms_deg; };
 PhaseFit fit_phase(const std::vector<PhasePoint>& points, double spin_sign);
 
-struct InflowResult { double v_axial, k_a, gamma0_deg, thrust_n, speed_rad_s; };
+struct InflowResult { double v_axial, k_a, gamma0_deg, thrust_n, speed_rad_s, shaft_torque_n_m; };
 
 // The cyclic at incidence against the same axial inflow without the in-plane part. Moments
 // are taken relative to the A = 0 hub moment at the same inflow (the uncommanded one).
@@ -72,6 +74,8 @@ struct ThrottleResult {
 
 struct ConvergencePoint { double dt, k_a, gamma0_deg; };
 
+struct QuasiSteadyCalibration;  // stand/quasi_steady_calibration.h
+
 struct StandSweepResult {
   double dt;
   double spin_sign;
@@ -90,6 +94,8 @@ struct StandSweepResult {
   StandMeasurement locked_hinges;  // at hover, A = 0.1: the cyclic moment must vanish
   StandMeasurement zero_skew;
   IncidenceResult incidence;
+  // The reduced rotor calibrated on this sweep (StandSweepOptions::quasi_steady).
+  std::shared_ptr<const QuasiSteadyCalibration> quasi_steady;
 };
 
 StandSweepResult run_stand_sweep(const StandSweepOptions& options);
