@@ -18,6 +18,17 @@ if(HONGSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# -DHONGSIM_FUZZ=ON (clang only): the library instrumented for libFuzzer (coverage) under ASan
+# and UBSan, and the fuzz targets of fuzz/ (scripts/fuzz.sh builds and runs them).
+option(HONGSIM_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(HONGSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HONGSIM_FUZZ needs clang (CXX=clang++ CC=clang)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # MuJoCo 2.2.2 is the only version Debian 12 ships; the project relies on its API and
 # its lack of engine plugins (DESIGN §3), so the version is pinned.
 find_package(mujoco 2.2.2 EXACT REQUIRED)
@@ -66,6 +77,10 @@ endif()
 file(GLOB HONGSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(hongsim ${HONGSIM_CLI_SOURCES})
 target_link_libraries(hongsim PRIVATE hongsim_core CLI11::CLI11)
+
+if(HONGSIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

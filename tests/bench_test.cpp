@@ -67,6 +67,31 @@ TEST(Bench, FigureEightIsFlownClosedLoop) {
   EXPECT_GT(r.overhead_ratio(), 0);
 }
 
+// The reduced rotor's row is timed in the same run as the blade-resolved one and measured
+// against it (issue 15 §3).
+TEST(Bench, QuasiSteadyRowIsMeasuredAgainstTheBladeResolvedOne) {
+  BenchOptions o;
+  o.models = {"figure8_sea", "figure8_sea_quasi_steady"};
+  o.steps = 400;
+  o.quiet = true;
+  const std::vector<BenchResult> results = run_bench(o);
+  ASSERT_EQ(results.size(), 2u);
+  const BenchResult& q = results[1];
+  EXPECT_EQ(q.name, "figure8_sea_quasi_steady");
+  EXPECT_DOUBLE_EQ(q.dt, 1e-3);
+  EXPECT_EQ(q.nbody, results[0].nbody - 4);  // no blades
+  for (double t : q.rotor_thrust_n) EXPECT_NEAR(t, 11.0, 4.0);  // flying
+  const auto dir = std::filesystem::temp_directory_path() / ("hongsim_bench_qs_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  write_bench_json(results, o, dir / "bench.json");
+  const nlohmann::json j = io::read_json(dir / "bench.json");
+  std::filesystem::remove_all(dir);
+  const nlohmann::json& targets = j["models"][1]["targets"];
+  EXPECT_EQ(targets["against"], "figure8_sea");
+  EXPECT_GT(targets["rtf_ratio"].get<double>(), 1.0);  // measured 5.7
+  EXPECT_EQ(targets["rtf_ratio_min"], 30.0);
+}
+
 TEST(Bench, UnknownModelIsRejected) {
   BenchOptions o;
   o.models = {"stand", "boat"};

@@ -5,6 +5,8 @@
 
 #include "bench/bench.h"
 #include "bench/gap_bench.h"
+#include "bench/paper_bench.h"
+#include "bench/sweep_bench.h"
 #include "cli/commands.h"
 #include "io/json_file.h"
 #include "render/render_bench.h"
@@ -17,7 +19,7 @@ void add_bench_command(CLI::App& app) {
   struct Args {
     std::string out = "out/bench", models = "stand,hong_he,figure8_sea,figure8_sea_quasi_steady", modes = "effects,effects_off,bare";
     BenchOptions o;
-    bool no_render = false, no_gap = false;
+    bool no_render = false, no_gap = false, no_sweep = false, no_paper = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--out", args->out, "output directory (bench.json)")->capture_default_str();
@@ -39,6 +41,8 @@ void add_bench_command(CLI::App& app) {
                 "run MuJoCo's collision detection on every step (for comparison)");
   cmd->add_flag("--quiet", args->o.quiet, "no progress output");
   cmd->add_flag("--no-render", args->no_render, "skip the off-screen render frames/s (640x480, 1280x720)");
+  cmd->add_flag("--no-paper", args->no_paper, "skip the paper suite's wall time at both rotor fidelities (2 threads)");
+  cmd->add_flag("--no-sweep", args->no_sweep, "skip the sweep's throughput with 1 and 2 workers (12 hover flights)");
   cmd->add_flag("--no-gap", args->no_gap, "skip the gap workflow's replay cost (ident_hover_sea, 5 s of flight)");
   cmd->callback([args] {
     BenchOptions o = args->o;
@@ -79,6 +83,25 @@ void add_bench_command(CLI::App& app) {
                   g["s_per_entry_per_simulated_s"].get<double>(), g["sensitivity_replays"].get<int>());
       nlohmann::json doc = nlohmann::json::parse(std::ifstream(path));
       doc["gap"] = g;
+      io::write_json(path, doc);
+    }
+    if (!args->no_sweep) {
+      const nlohmann::json sw = bench_sweep(std::filesystem::read_symlink("/proc/self/exe"));
+      std::printf("sweep: %d jobs, 1 worker %.1f jobs/min, 2 workers %.1f jobs/min: scaling %.2f (>= 1.8: %s)\n",
+                  sw["workers_1"]["jobs"].get<int>(), sw["workers_1"]["jobs_per_min"].get<double>(),
+                  sw["workers_2"]["jobs_per_min"].get<double>(), sw["scaling"].get<double>(),
+                  sw["met"].get<bool>() ? "yes" : "NO");
+      nlohmann::json doc = nlohmann::json::parse(std::ifstream(path));
+      doc["sweep"] = sw;
+      io::write_json(path, doc);
+    }
+    if (!args->no_paper) {
+      const nlohmann::json p = bench_paper(2);
+      std::printf("paper suite (%d runs, 2 threads): blade-resolved %.1f s, quasi-steady %.1f s (%.1fx)\n",
+                  p["blade_resolved"]["runs"].get<int>(), p["blade_resolved"]["wall_s"].get<double>(),
+                  p["quasi_steady"]["wall_s"].get<double>(), p["ratio"].get<double>());
+      nlohmann::json doc = nlohmann::json::parse(std::ifstream(path));
+      doc["paper"] = p;
       io::write_json(path, doc);
     }
     std::printf("bench: wrote %s\n", path.string().c_str());

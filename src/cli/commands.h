@@ -19,6 +19,7 @@ void add_synth_command(CLI::App& app);
 void add_gap_command(CLI::App& app);
 void add_gap_eval_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
+void add_model_command(CLI::App& app);
 void add_render_demo_command(CLI::App& app);  // temporary, until run/paper take --video
 
 }  // namespace hongsim::cli

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   hongsim::cli::add_paper_command(app);
   hongsim::cli::add_stand_command(app);
   hongsim::cli::add_sweep_command(app);
+  hongsim::cli::add_model_command(app);
   hongsim::cli::add_bench_command(app);
   hongsim::cli::add_synth_command(app);
   hongsim::cli::add_gap_command(app);

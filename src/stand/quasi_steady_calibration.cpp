@@ -108,7 +108,7 @@ QuasiSteadyCalibration calibrate_quasi_steady(const StandSweepResult& r, const S
     const double kQ0 = std::fabs(still.shaft_torque_n_m) / (still.speed_rad_s * still.speed_rad_s);
     std::vector<double> m2, dT, dQ;
     for (const AmplitudePoint& a : t->amplitude_sweep) {
-      if (a.amplitude <= 0 || a.amplitude > 0.2 + 1e-12) continue;
+      if (a.amplitude <= 0 || a.amplitude > o.linear_max_amplitude + 1e-12) continue;
       const double w2 = a.m.speed_rad_s * a.m.speed_rad_s;
       m2.push_back(a.m.moment_n_m * a.m.moment_n_m);
       dT.push_back(1 - a.m.thrust_n / w2 / kT0);

@@ -4,7 +4,7 @@
 //  - thrust and torque maps k_T(J), k_Q(J): least squares over every throttle and axial inflow
 //    the sweep measured in still air (T / w^2, Q / w^2 against J = v / (w R));
 //  - thrust loss and torque rise with the moment: through the origin in |M|^2 over the
-//    amplitude sweep (A <= 0.2), per throttle;
+//    amplitude sweep in the mixer's working range (A <= linear_max_amplitude), per throttle;
 //  - the moment's lag: the time constant of the collective lead-lag mode (the linearization
 //    with aerodynamics and motor), per throttle;
 //  - the cyclic gain and phase, torque phasor to moment: the reduced rotor on the same stand

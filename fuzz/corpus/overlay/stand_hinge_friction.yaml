@@ -1,0 +1,2 @@
+effects:
+  blade_hinge: {frictionloss_nm: 0.002}

@@ -1,0 +1,5 @@
+base: base.yaml
+name: cycle
+---8<---
+base: scenario.yaml
+duration: 3
