@@ -1,16 +1,9 @@
-// A measured flight log (gap/measured_log.h: the gap workflow's input, DESIGN §7 columns).
-#include <exception>
-
-#include "fuzz_input.h"
-#include "gap/measured_log.h"
+// libFuzzer target: the flight_log reader (fuzz/readers.h).
+#include "readers.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  using namespace hongsim;
-  const auto file = fuzz::write_input("log.csv", {reinterpret_cast<const char*>(data), size});
-  try {
-    read_measured_log(file, 0.05);
-  } catch (const std::exception& e) {
-    fuzz::check_message(e.what());
-  }
+  using namespace hongsim::fuzz;
+  const std::optional<std::string> message = feed(Reader::flight_log, {reinterpret_cast<const char*>(data), size});
+  if (message && !message_ok(*message)) std::abort();
   return 0;
 }

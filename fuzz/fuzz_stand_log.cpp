@@ -1,16 +1,9 @@
-// A measured stand log (gap/stand_log.h: the load cell, encoder and battery at the cell's rate).
-#include <exception>
-
-#include "fuzz_input.h"
-#include "gap/stand_log.h"
+// libFuzzer target: the stand_log reader (fuzz/readers.h).
+#include "readers.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  using namespace hongsim;
-  const auto file = fuzz::write_input("stand.csv", {reinterpret_cast<const char*>(data), size});
-  try {
-    read_stand_log(file, 0.01);
-  } catch (const std::exception& e) {
-    fuzz::check_message(e.what());
-  }
+  using namespace hongsim::fuzz;
+  const std::optional<std::string> message = feed(Reader::stand_log, {reinterpret_cast<const char*>(data), size});
+  if (message && !message_ok(*message)) std::abort();
   return 0;
 }

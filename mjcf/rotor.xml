@@ -145,6 +145,17 @@
          props (~0.5 g) up to repair tape or a mis-assembled grip screw set, ~1/4 of the 17 g
          blade body; estimate. -->
     <numeric name="blade_mass_imbalance.delta_kg" data="0"/>
+    <!-- Blade flap compliance (physics/blade_flap.h; issue 13 §4): off = rigid blades, the
+         bundled default (docs/hinge_dynamics.md §4 compares). On (1), each blade gets a spring
+         hinge at its root about its chordwise axis, outboard of the lead-lag hinge (the model
+         variant is generated when the MJCF is loaded, sim/blade_flap_model.h). Stiffness: a
+         solid carbon section of this planform (chord 32 mm, 2-4 mm thick at the root, E ~ 70
+         GPa) under the hover load (5.5 N over 0.15 m) bends by a root angle of 0.2-1.7 deg:
+         25-200 N m/rad, 50 taken (estimate). Damping: 2 % of critical on the blade's flap
+         inertia about the root, 8.2e-5 kg m^2: 2 * 0.02 * sqrt(50 * 8.2e-5) = 2.6e-3. -->
+    <numeric name="blade_flap.enabled" data="0"/>
+    <numeric name="blade_flap.stiffness_nm_rad" data="50"/>
+    <numeric name="blade_flap.damping_nms_rad" data="2.6e-3"/>
     <!-- Lift lost by damaged (chipped, nicked) blades, per rotor (physics/blade_element_rotor.h):
          range 0 .. 0.5 (a tip missing), estimate. -->
     <numeric name="rotor_thrust_loss.fraction" data="0 0"/>

@@ -13,7 +13,10 @@ function(hongsim_add_plugin target output_dir)
     LIBRARY_OUTPUT_DIRECTORY ${output_dir}
     CXX_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON)
-  target_link_options(${target} PRIVATE -Wl,--no-undefined)
+  # Clang's sanitizers leave their runtime to the executable (HONGSIM_FUZZ): no check there.
+  if(NOT HONGSIM_FUZZ)
+    target_link_options(${target} PRIVATE -Wl,--no-undefined)
+  endif()
 endfunction()
 
 hongsim_add_plugin(hongsim_mixer_sea ${HONGSIM_PLUGIN_DIR} sea/sea_mixer.cpp)

@@ -6,11 +6,16 @@
 # Findings (crash-*, timeout-*, oom-*) go to out/fuzz/artifacts/<target>/; each run's final
 # statistics to out/fuzz/<target>.log. Exit status 1 if any target found something.
 #   scripts/fuzz.sh [SECONDS [RUNS]]       e.g. scripts/fuzz.sh 30   (the CI smoke)
+#   FUZZ_TARGETS="scenario mjcf" scripts/fuzz.sh 600                (some targets only)
+#   FUZZ_SEED=1 scripts/fuzz.sh 300 2000    (the CI smoke: a fixed seed and a fixed number of
+#                                            inputs, so every run tries the same ones)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-600}"
 runs="${2:--1}"
-targets=(scenario overlay flight_log stand_log sweep_spec mjcf)
+seed_arg=()
+if [ -n "${FUZZ_SEED:-}" ]; then seed_arg=(-seed="$FUZZ_SEED"); fi
+read -r -a targets <<< "${FUZZ_TARGETS:-scenario overlay flight_log stand_log sweep_spec mjcf}"
 # Seeds: the repo's own files of each kind, plus fuzz/corpus/<target> (two-file inputs, logs).
 declare -A seeds=([scenario]="scenarios scenarios/common scenarios/gap" [overlay]="gap/examples"
                   [sweep_spec]="scenarios/sweeps" [mjcf]="mjcf" [flight_log]="" [stand_log]="")
@@ -27,7 +32,7 @@ for t in "${targets[@]}"; do
   # -timeout: a hang is an input taking over 10 s; -rss_limit_mb/-malloc_limit_mb: unbounded
   # allocation is a finding; -max_len: inputs up to 64 kB (a few hundred log rows).
   # shellcheck disable=SC2086  # the seed directories are a word list
-  if ! "build-fuzz/fuzz/fuzz_$t" "$corpus" "fuzz/corpus/$t" ${seeds[$t]} -max_total_time="$seconds" -runs="$runs" \
+  if ! "build-fuzz/fuzz/fuzz_$t" "$corpus" "fuzz/corpus/$t" ${seeds[$t]} -max_total_time="$seconds" -runs="$runs" "${seed_arg[@]}" \
        -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 -max_len=65536 -print_final_stats=1 \
        -artifact_prefix="$artifacts" > "out/fuzz/$t.log" 2>&1; then
     status=1

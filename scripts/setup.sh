@@ -15,7 +15,8 @@ PACKAGES=(
   gnuplot-nox                       # PNG plots (pngcairo terminal)
   libceres-dev                      # gap workflow: nonlinear least squares and covariances
   slurm-wlm munge                   # hongsim sweep --backend slurm, and its single-node test
-  libtinyxml2-dev                   # the quasi_steady rotor's model, generated from the MJCF
+  libtinyxml2-dev                   # model variants generated from the MJCF (quasi_steady, blade flap)
+  clang libclang-rt-14-dev          # the fuzz targets (libFuzzer, scripts/fuzz.sh)
 )
 
 missing=()

@@ -3,7 +3,7 @@ include(GoogleTest)
 file(GLOB HONGSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(hongsim_tests ${HONGSIM_TEST_SOURCES})
 target_link_libraries(hongsim_tests PRIVATE hongsim_core GTest::gtest)
-target_include_directories(hongsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(hongsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/fuzz)
 # Two labels: "fast" runs in CI on every submission; tests whose name contains "Long"
 # (experiment-length runs, the full paper suite) carry the label "long".
 gtest_discover_tests(hongsim_tests

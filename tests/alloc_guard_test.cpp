@@ -21,10 +21,7 @@ using test::CountAllocations;
 using test::heap_bytes_in_use;
 
 TEST(AllocGuard, CounterSeesNewAndMalloc) {
-#ifdef HONGSIM_NO_ALLOC_COUNTER
-  GTEST_SKIP() << "the sanitizers' build has no counting allocator";
-#endif
-  ASSERT_TRUE(test::allocation_counter_works());
+  HONGSIM_REQUIRE_ALLOC_COUNTER();
   // And it sees allocations made inside libmujoco (mj_makeData's arena, via posix_memalign).
   ModelPtr m = load_model(bundled_model("test_stand.xml"));
   CountAllocations count;

@@ -322,7 +322,7 @@ TEST(FswControlPosition, VelocityModeAndInvalidSetpoints) {
 }
 
 TEST(FswControlPosition, CascadeUpdatesDoNotAllocate) {
-  ASSERT_TRUE(test::allocation_counter_works());
+  HONGSIM_REQUIRE_ALLOC_COUNTER();
   ControlParams cp = default_params();
   cp.position.MPC_YAW_MODE = 3;
   PositionControl pc(cp.position, kMass);

@@ -538,7 +538,7 @@ TEST(FswMixer, SaturationFlagsMatchUnallocatedDemand) {
 
 // The 1 kHz tick through the ABI never touches the heap (DESIGN §3), in either plugin.
 TEST(FswMixer, StepDoesNotAllocate) {
-  ASSERT_TRUE(test::allocation_counter_works());
+  HONGSIM_REQUIRE_ALLOC_COUNTER();
   for (const char* name : {"sea", "cea"}) {
     MixerPlugin p = MixerPlugin::load(name, std::string(name) == "sea" ? sea_config() : cea_config());
     hsMixerInput in = input(22, 0.3, -0.4, 0.2, 0.9 * kVnom);

@@ -234,7 +234,7 @@ TEST(IoFlightLog, WriteRowDoesNotAllocate) {
   row[0] = std::nan("");
 
   // The binary's one counting allocator (tests/support/alloc_counter.h) must be live.
-  ASSERT_TRUE(hongsim::test::allocation_counter_works());
+  HONGSIM_REQUIRE_ALLOC_COUNTER();
   hongsim::test::CountAllocations count;
   for (int i = 0; i < 1000; ++i) writer.write_row(row.data());
   count.stop();

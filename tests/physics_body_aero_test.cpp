@@ -202,7 +202,7 @@ TEST(BodyAero, StepDoesNotAllocate) {
   UniformWind wind({-4, 0, -9});
   sim.set_wind(&wind);
   for (int k = 0; k < 20; ++k) sim.step();
-  ASSERT_TRUE(test::allocation_counter_works());
+  HONGSIM_REQUIRE_ALLOC_COUNTER();
   test::CountAllocations count;
   for (int k = 0; k < 100; ++k) sim.step();
   count.stop();

@@ -7,11 +7,13 @@
 
 #include "io/json_file.h"
 #include "physics/rotor_aero.h"
+#include "sim/flight_rig.h"
 #include "sim/quasi_steady_model.h"
 #include "sim/runner.h"
 #include "sim/scenario.h"
 #include "stand/quasi_steady_calibration.h"
 #include "stand/stand_rig.h"
+#include "support/alloc_counter.h"
 #include "support/error_of.h"
 #include "support/expect_contains.h"
 #include "support/temp_mjcf.h"
@@ -132,6 +134,21 @@ TEST(QuasiSteadyFlight, HoversInTheSameBandAsTheBladeResolvedRotor) {
     EXPECT_LT(reduced[id], 2.0 * blade[id]) << id;
   }
   EXPECT_LT(reduced["pos_err_max_m"], 0.01);
+}
+
+// The closed loop with the reduced rotor allocates nothing per step, as the blade-resolved
+// one (alloc_guard_test.cpp): flight software, mixer plugin, every effect.
+TEST(QuasiSteadyFlight, StepLoopDoesNotAllocate) {
+  HONGSIM_REQUIRE_ALLOC_COUNTER();
+  const Scenario s = load_scenario(std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios" / "figure8_sea.yaml",
+                                   {"rotor_model=quasi_steady"});
+  FlightRig rig(s, 1);
+  while (rig.flight_time() < 1.0) rig.step();  // on the path, every rate group has run
+  test::CountAllocations count;
+  for (int k = 0; k < 3000; ++k) rig.step();
+  count.stop();
+  EXPECT_EQ(count.counts().total(), 0u);
+  EXPECT_NEAR(rig.flight_time(), 4.0, 1e-6);
 }
 
 TEST(QuasiSteadyScenario, KeysAreCheckedAtLoad) {

@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "cli/commands.h"
+#include "io/one_line.h"
 #include "sim/mujoco_errors.h"
 
 int main(int argc, char** argv) {
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "hongsim: %s\n", e.what());
+    std::fprintf(stderr, "hongsim: %s\n", hongsim::io::one_line(e.what()).c_str());
     return 1;
   }
   return 0;

@@ -16,6 +16,7 @@
 #include "io/atomic_file.h"
 #include "io/flight_log.h"
 #include "io/json_file.h"
+#include "io/one_line.h"
 #include "io/plot.h"
 #include "sim/metrics.h"
 #include "sim/progress.h"
@@ -162,7 +163,7 @@ std::vector<PaperComparison> read_paper_index(const std::filesystem::path& index
       const std::string key = kv.first.as<std::string>();
       if (!known.count(key))
         throw std::runtime_error(index.string() + ":" + std::to_string(kv.first.Mark().line + 1) + ": comparison " +
-                                 p.id + ": unknown key '" + key + "'");
+                                 p.id + ": unknown key '" + io::quoted(key) + "'");
     }
     out.push_back(p);
   }

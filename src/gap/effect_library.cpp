@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/one_line.h"
 #include "sim/model.h"
 #include "sim/params.h"
 
@@ -28,7 +29,7 @@ std::string text(const std::filesystem::path& f, const YAML::Node& n, const std:
 
 void check_keys(const std::filesystem::path& f, const YAML::Node& n, const std::set<std::string>& known) {
   for (const auto& kv : n)
-    if (!known.count(kv.first.as<std::string>())) fail(f, kv.first, "unknown key '" + kv.first.as<std::string>() + "'");
+    if (!known.count(kv.first.as<std::string>())) fail(f, kv.first, "unknown key '" + io::quoted(kv.first.as<std::string>()) + "'");
 }
 
 LibraryParameter read_parameter(const std::filesystem::path& f, const YAML::Node& n, const std::string& entry) {

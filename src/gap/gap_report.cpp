@@ -169,7 +169,8 @@ void write_gap_report(const ReportInputs& in) {
   for (const auto& [k, v] : j["metrics"]["measured"].items()) {
     // A model without a re-flight (equation error alone) has no metrics: "-".
     auto val = [](const nlohmann::json& x) { return x.is_number() ? num(x.get<double>()) : std::string("-"); };
-    auto model = [&](const char* which) { return j["metrics"][which].value(k, nlohmann::json()); };
+    const std::string& key = k;  // C++17 lambdas cannot capture a structured binding
+    auto model = [&](const char* which) { return j["metrics"][which].value(key, nlohmann::json()); };
     md << "| " << k << " | " << val(v) << " | " << val(model("before")) << " | " << val(model("after")) << " |\n";
   }
   if (in.plots) {

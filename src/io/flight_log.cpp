@@ -13,6 +13,7 @@
 #include <string_view>
 #include <system_error>
 
+#include "io/one_line.h"
 #include "io/read_file.h"
 
 namespace hongsim::io {
@@ -213,8 +214,7 @@ FlightLog read_flight_log(const std::filesystem::path& path,
           throw std::runtime_error(where + std::to_string(line_no) + ": empty column name");
         }
         if (!seen.insert(name).second) {
-          throw std::runtime_error(where + std::to_string(line_no) + ": duplicate column '" +
-                                   name + "'");
+          throw std::runtime_error(where + std::to_string(line_no) + ": duplicate column '" + io::quoted(name) + "'");
         }
       }
       log.data.resize(log.columns.size());
@@ -233,9 +233,8 @@ FlightLog read_flight_log(const std::filesystem::path& path,
       double v = 0.0;
       const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
       if (f.empty() || ec != std::errc() || end != f.data() + f.size()) {
-        throw std::runtime_error(where + std::to_string(line_no) + ": column " +
-                                 log.columns[c] + ": not a number: '" +
-                                 std::string(fields[c]) + "'");
+        throw std::runtime_error(where + std::to_string(line_no) + ": column " + io::quoted(log.columns[c]) +
+                                 ": not a number: '" + io::quoted(fields[c]) + "'");
       }
       log.data[c].push_back(v);
     }

@@ -9,6 +9,7 @@
 #include "fsw/plugin_loader.h"
 #include "io/json_file.h"
 #include "sensors/sensor_config.h"
+#include "sim/blade_flap_model.h"
 #include "sim/hold_weld.h"
 #include "sim/model.h"
 #include "sim/model_overlay.h"
@@ -18,16 +19,17 @@
 namespace hongsim {
 
 ModelPtr scenario_model(const Scenario& s) {
-  ModelPtr model;
+  auto apply_overlays = [&](mjModel* m) {
+    for (const auto& ov : s.overlays) apply_overlay_file(m, ov);
+    apply_overlay(m, s.effects, s.file.string() + ": effects");
+  };
   if (s.rotor_model == "quasi_steady") {
     const std::filesystem::path stand = s.rotor_from_stand.empty() ? bundled_stand_result() : s.rotor_from_stand;
-    model = load_quasi_steady_model(s.model, quasi_steady_params_from_stand(io::read_json(stand), stand.string()));
-  } else {
-    model = load_model(s.model);
+    ModelPtr model = load_quasi_steady_model(s.model, quasi_steady_params_from_stand(io::read_json(stand), stand.string()));
+    apply_overlays(model.get());
+    return model;
   }
-  for (const auto& ov : s.overlays) apply_overlay_file(model.get(), ov);
-  apply_overlay(model.get(), s.effects, s.file.string() + ": effects");
-  return model;
+  return load_model_with_overlays(s.model, apply_overlays);
 }
 
 namespace {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "io/atomic_file.h"
+#include "io/one_line.h"
 #include "sim/params.h"
 
 namespace hongsim {
@@ -65,7 +66,8 @@ EffectOverlay read_overlay_file(const std::filesystem::path& file) {
   if (!root.IsMap()) throw std::runtime_error(f + ": an overlay must be a YAML mapping with 'effects'");
   for (const auto& kv : root)
     if (kv.first.as<std::string>() != "effects")
-      throw std::runtime_error(line(kv.first) + "unknown key '" + kv.first.as<std::string>() + "' (an overlay has 'effects')");
+      throw std::runtime_error(line(kv.first) + "unknown key '" + io::quoted(kv.first.as<std::string>()) +
+                               "' (an overlay has 'effects')");
   EffectOverlay out;
   const YAML::Node effects = root["effects"];
   if (effects && !effects.IsMap()) throw std::runtime_error(line(effects) + "'effects' must be a mapping");

@@ -73,6 +73,12 @@ std::vector<ParamSpec> build_catalog() {
       {"quasi_steady_rotor.cyclic_phase_deg_per_J", 1, -1e4, 1e4, false, "deg per inflow ratio"},
       {"quasi_steady_rotor.mean_tau_s", 1, 1e-5, 10, false, "s, the estimator's mean-torque lag"},
 
+      // Flap-compliant blades (physics/blade_flap.h): the switch is read when the MJCF is
+      // loaded (sim/blade_flap_model.h generates the flap joints).
+      sw("blade_flap"),
+      {"blade_flap.stiffness_nm_rad", 1, 1, 3000, false, "N m/rad, equivalent root flap stiffness (stiffer: the 0.1 ms step no longer resolves the flap)"},
+      {"blade_flap.damping_nms_rad", 1, 0, 1, false, "N m s/rad, flap damping (structural)"},
+
       sw("induced_inflow"),
       {"induced_inflow.model", 1, 1, 2, true, "1 uniform momentum, 2 Pitt-Peters dynamic"},
 

@@ -1,36 +1,18 @@
 #include "sim/quasi_steady_model.h"
 
-#include <tinyxml2.h>
-#include <unistd.h>
-
-#include <atomic>
-#include <cstdio>
+#include <functional>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
-#include "io/read_file.h"
 #include "physics/rotor_geometry.h"
+#include "sim/mjcf_document.h"
 
 namespace hongsim {
 namespace {
 
-using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
-using tinyxml2::XMLNode;
-
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
-}
-
-std::string numbers(const std::vector<double>& v) {
-  std::string out;
-  for (double x : v) out += (out.empty() ? "" : " ") + number(x);
-  return out;
-}
+using mjcf::numbers;
 
 // The hub with its blades as one rigid body, in the hub's frame.
 struct LumpedInertial { double mass, pos[3], inertia[6]; };  // fullinertia: xx yy zz xy xz yz
@@ -74,59 +56,6 @@ LumpedInertial lump(const mjModel* m, const mjData* d, const RotorRef& r) {
   return out;
 }
 
-void load_xml(XMLDocument& doc, const std::filesystem::path& file) {
-  const std::string text = io::read_file(file);
-  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
-    throw std::runtime_error(file.string() + ": XML error: " + doc.ErrorStr());
-  if (!doc.RootElement() || std::string(doc.RootElement()->Name()) != "mujoco")
-    throw std::runtime_error(file.string() + ": not an MJCF file (no <mujoco> root)");
-}
-
-// Replaces every <include file=...> below `parent` by the included file's children, as
-// MuJoCo's parser does (paths relative to the main file's directory).
-void inline_includes(XMLDocument& doc, XMLNode* parent, const std::filesystem::path& dir, int depth) {
-  if (depth > 16) throw std::runtime_error("MJCF includes nested deeper than 16");
-  for (XMLNode* node = parent->FirstChild(); node;) {
-    XMLElement* e = node->ToElement();
-    if (e && std::string(e->Name()) == "include") {
-      const char* file = e->Attribute("file");
-      if (!file) throw std::runtime_error("<include> without file");
-      XMLDocument inc;
-      load_xml(inc, dir / file);
-      XMLNode* last = node;
-      for (const XMLNode* c = inc.RootElement()->FirstChild(); c; c = c->NextSibling())
-        last = parent->InsertAfterChild(last, c->DeepClone(&doc));
-      XMLNode* next = node->NextSibling();  // the first inlined node: included files may include more
-      parent->DeleteChild(node);
-      node = next;
-      continue;
-    }
-    if (e) {
-      if (e->Attribute("file"))
-        throw std::runtime_error("<" + std::string(e->Name()) + " file=...>: models with asset files are not supported");
-      inline_includes(doc, e, dir, depth + 1);
-    }
-    node = node->NextSibling();
-  }
-}
-
-template <typename F>
-void for_each_element(XMLElement* e, const F& f) {
-  for (XMLElement* c = e->FirstChildElement(); c;) {
-    XMLElement* next = c->NextSiblingElement();
-    if (!f(c)) for_each_element(c, f);  // f returns true when it deleted c
-    c = next;
-  }
-}
-
-std::vector<double> parse_numbers(const char* text) {
-  std::istringstream is(text);
-  std::vector<double> v;
-  double x;
-  while (is >> x) v.push_back(x);
-  return v;
-}
-
 }  // namespace
 
 std::string quasi_steady_mjcf(const std::filesystem::path& mjcf, const QuasiSteadyRotorParams& params,
@@ -153,8 +82,6 @@ std::string quasi_steady_mjcf(const std::filesystem::path& mjcf, const QuasiStea
       }
       for (int g = m->body_geomadr[b.body]; g >= 0 && g < m->body_geomadr[b.body] + m->body_geomnum[b.body]; ++g)
         if (const char* name = mj_id2name(m, mjOBJ_GEOM, g)) removed.insert(name);
-      if (m->body_jntnum[b.body] != 1 || m->jnt_type[m->body_jntadr[b.body]] != mjJNT_HINGE)
-        throw std::runtime_error(where + "a blade must carry exactly one hinge");
     }
     hubs.push_back({mj_id2name(m, mjOBJ_BODY, r.hub_body), lump(m, data.get(), r)});
   }
@@ -162,16 +89,13 @@ std::string quasi_steady_mjcf(const std::filesystem::path& mjcf, const QuasiStea
     if (const char* parent = mj_id2name(m, mjOBJ_BODY, m->body_parentid[b]); parent && removed.count(parent))
       throw std::runtime_error(where + "a blade carries a body of its own");
 
-  XMLDocument doc;
-  load_xml(doc, mjcf);
-  XMLElement* root = doc.RootElement();
-  inline_includes(doc, root, mjcf.parent_path(), 0);
+  mjcf::Document doc(mjcf);
 
   // Blades, and every element that names a removed body or joint (sensors, exclusions,
   // equalities, actuators).
   static const char* const kRefs[] = {"joint", "joint1", "joint2", "body", "body1", "body2", "objname"};
   int blades_removed = 0;
-  for_each_element(root, [&](XMLElement* e) {
+  doc.for_each_element([&](XMLElement* e) {
     const std::string tag = e->Name();
     const char* name = e->Attribute("name");
     bool drop = tag == "body" && name && removed.count(name);
@@ -187,89 +111,46 @@ std::string quasi_steady_mjcf(const std::filesystem::path& mjcf, const QuasiStea
 
   // The hubs carry their blades' mass and inertia.
   int hubs_found = 0;
-  for_each_element(root, [&](XMLElement* e) {
+  doc.for_each_element([&](XMLElement* e) {
     if (std::string(e->Name()) != "body" || !e->Attribute("name")) return false;
     for (const auto& [hub, in] : hubs) {
       if (hub != e->Attribute("name")) continue;
       ++hubs_found;
       if (XMLElement* old = e->FirstChildElement("inertial")) e->DeleteChild(old);
-      XMLElement* inertial = doc.NewElement("inertial");
+      XMLElement* inertial = doc.xml().NewElement("inertial");
       inertial->SetAttribute("pos", numbers({in.pos[0], in.pos[1], in.pos[2]}).c_str());
-      inertial->SetAttribute("mass", number(in.mass).c_str());
+      inertial->SetAttribute("mass", mjcf::number(in.mass).c_str());
       inertial->SetAttribute("fullinertia", numbers(std::vector<double>(in.inertia, in.inertia + 6)).c_str());
       e->InsertFirstChild(inertial);
-      e->InsertFirstChild(doc.NewComment(" quasi_steady: hub and blades as one rigid body (at zero hinge angles) "));
+      e->InsertFirstChild(doc.xml().NewComment(" quasi_steady: hub and blades as one rigid body (at zero hinge angles) "));
     }
     return false;
   });
   if (hubs_found != static_cast<int>(hubs.size())) throw std::runtime_error(where + "hub bodies not found in the MJCF");
 
   // Keyframes lose the removed joints' entries.
-  for_each_element(root, [&](XMLElement* e) {
-    if (std::string(e->Name()) != "key") return false;
-    for (const auto& [attr, drop] : {std::pair{"qpos", &drop_qpos}, std::pair{"qvel", &drop_dof}}) {
-      const char* text = e->Attribute(attr);
-      if (!text) continue;
-      const std::vector<double> v = parse_numbers(text);
-      if (v.size() != drop->size()) throw std::runtime_error(where + "keyframe " + attr + " has the wrong size");
+  auto drop = [&](const std::vector<bool>& gone, const char* what) {
+    return [&gone, what, &where](const std::vector<double>& v) {
+      if (v.size() != gone.size()) throw std::runtime_error(where + "a keyframe's " + what + " has the wrong size");
       std::vector<double> kept;
       for (std::size_t i = 0; i < v.size(); ++i)
-        if (!(*drop)[i]) kept.push_back(v[i]);
-      e->SetAttribute(attr, numbers(kept).c_str());
-    }
-    return false;
-  });
-
-  // The larger step, on every <option> (MuJoCo merges them in order).
-  bool have_option = false;
-  for (XMLElement* o = root->FirstChildElement("option"); o; o = o->NextSiblingElement("option")) {
-    o->SetAttribute("timestep", number(timestep_s).c_str());
-    have_option = true;
-  }
-  if (!have_option) root->InsertFirstChild(doc.NewElement("option"))->ToElement()->SetAttribute("timestep", number(timestep_s).c_str());
-
-  // The calibration, replacing any an earlier generation left.
-  XMLElement* custom = root->FirstChildElement("custom");
-  if (!custom) custom = root->InsertEndChild(doc.NewElement("custom"))->ToElement();
-  for_each_element(root, [&](XMLElement* e) {
-    const char* name = e->Attribute("name");
-    const bool drop = std::string(e->Name()) == "numeric" && name && std::string(name).rfind("quasi_steady_rotor.", 0) == 0;
-    if (drop) e->Parent()->DeleteChild(e);
-    return drop;
-  });
-  custom->InsertEndChild(doc.NewComment(" quasi_steady_rotor: calibrated from a hongsim stand result "));
-  for (const auto& [name, values] : params.numerics()) {
-    XMLElement* n = custom->InsertEndChild(doc.NewElement("numeric"))->ToElement();
-    n->SetAttribute("name", name.c_str());
-    n->SetAttribute("data", numbers(values).c_str());
-  }
-  root->InsertFirstChild(doc.NewComment((" Generated by hongsim (sim/quasi_steady_model.h) from " + mjcf.string() +
-                                         ": the quasi_steady rotor, blades lumped into the hubs. Do not edit. ").c_str()));
-  tinyxml2::XMLPrinter printer;
-  doc.Print(&printer);
-  return printer.CStr();
+        if (!gone[i]) kept.push_back(v[i]);
+      return kept;
+    };
+  };
+  using Edit = std::function<std::vector<double>(const std::vector<double>&)>;
+  doc.edit_keyframes(Edit(drop(drop_qpos, "qpos")), Edit(drop(drop_dof, "qvel")));
+  doc.set_timestep(timestep_s);
+  for (const auto& [name, values] : params.numerics()) doc.set_numeric(name, values);
+  doc.add_comment("Generated by hongsim (sim/quasi_steady_model.h) from " + mjcf.string() +
+                  ": the quasi_steady rotor, blades lumped into the hubs, calibrated from a hongsim stand result. "
+                  "Do not edit.");
+  return doc.text();
 }
 
 ModelPtr load_quasi_steady_model(const std::filesystem::path& mjcf, const QuasiSteadyRotorParams& params,
                                  double timestep_s) {
-  const std::string text = quasi_steady_mjcf(mjcf, params, timestep_s);
-  // mj_loadXML reads files only: a private temporary one, removed at once.
-  static std::atomic<int> counter{0};
-  const std::filesystem::path tmp = std::filesystem::temp_directory_path() /
-                                    ("hongsim_quasi_steady_" + std::to_string(getpid()) + "_" +
-                                     std::to_string(counter++) + ".xml");
-  std::FILE* f = std::fopen(tmp.c_str(), "w");
-  if (!f) throw std::runtime_error(tmp.string() + ": cannot write the quasi_steady model");
-  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (std::fclose(f) != 0 || !written) throw std::runtime_error(tmp.string() + ": cannot write the quasi_steady model");
-  try {
-    ModelPtr model = load_model(tmp);
-    std::filesystem::remove(tmp);
-    return model;
-  } catch (const std::exception& e) {
-    std::filesystem::remove(tmp);
-    throw std::runtime_error(mjcf.string() + ": quasi_steady model: " + e.what());
-  }
+  return mjcf::load_generated(quasi_steady_mjcf(mjcf, params, timestep_s), mjcf.string() + ": quasi_steady model");
 }
 
 QuasiSteadyRotorParams quasi_steady_params_from_stand(const nlohmann::json& stand, const std::string& where) {

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/one_line.h"
 #include "sim/model.h"
 #include "sim/yaml_reader.h"
 
@@ -32,16 +33,16 @@ YAML::Node merge(const YAML::Node& base, const YAML::Node& derived) {
 }
 
 YAML::Node load_yaml(const std::filesystem::path& file, int depth) {
-  if (depth > 8) throw std::runtime_error(file.string() + ": 'base' chain too deep (a cycle?)");
+  if (depth > 8) throw std::runtime_error(io::quoted(file.string(), 240) + ": 'base' chain too deep (a cycle?)");
   YAML::Node root;
   try {
     root = YAML::LoadFile(file.string());
   } catch (const YAML::BadFile&) {
-    throw std::runtime_error(file.string() + ": cannot read scenario file");
+    throw std::runtime_error(io::quoted(file.string(), 240) + ": cannot read scenario file");
   } catch (const YAML::ParserException& e) {
-    throw std::runtime_error(file.string() + ":" + std::to_string(e.mark.line + 1) + ": YAML error: " + e.msg);
+    throw std::runtime_error(io::quoted(file.string(), 240) + ":" + std::to_string(e.mark.line + 1) + ": YAML error: " + e.msg);
   }
-  if (!root.IsMap()) throw std::runtime_error(file.string() + ": a scenario must be a YAML mapping");
+  if (!root.IsMap()) throw std::runtime_error(io::quoted(file.string(), 240) + ": a scenario must be a YAML mapping");
   // A scenario may derive from others ("base: [common/sea.yaml, figure8.yaml]", merged in
   // order) and change a few keys.
   if (const YAML::Node base = root["base"]) {
@@ -73,7 +74,7 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
   s.name = r.text("name", file.stem().string());
   s.experiment = r.text("experiment", s.name);
   s.model = resolve_data_path(dir, r.text("model", "hong_he.xml"));
-  if (!std::filesystem::exists(s.model)) r.fail(r.get("model"), "model file not found: " + s.model.string());
+  if (!std::filesystem::exists(s.model)) r.fail(r.get("model"), "model file not found: " + io::quoted(s.model.string(), 240));
   if (r.has("overlays")) {
     for (const auto& n : r.get("overlays")) s.overlays.push_back(resolve_data_path(dir, n.as<std::string>()));
   }
@@ -85,14 +86,14 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
     const std::filesystem::path given = r.text("mixer_from_stand", "");
     s.mixer_from_stand = given.is_absolute() || std::filesystem::exists(dir / given) ? dir / given : given;
     if (!std::filesystem::exists(s.mixer_from_stand))
-      r.fail(r.get("mixer_from_stand"), "stand result not found: " + s.mixer_from_stand.string());
+      r.fail(r.get("mixer_from_stand"), "stand result not found: " + io::quoted(s.mixer_from_stand.string(), 240));
   }
   s.rotor_model = r.text("rotor_model", "blade_resolved", {"blade_resolved", "quasi_steady"});
   if (r.has("rotor_from_stand")) {
     const std::filesystem::path given = r.text("rotor_from_stand", "");
     s.rotor_from_stand = given.is_absolute() || std::filesystem::exists(dir / given) ? dir / given : given;
     if (!std::filesystem::exists(s.rotor_from_stand))
-      r.fail(r.get("rotor_from_stand"), "stand result not found: " + s.rotor_from_stand.string());
+      r.fail(r.get("rotor_from_stand"), "stand result not found: " + io::quoted(s.rotor_from_stand.string(), 240));
     if (s.rotor_model != "quasi_steady")
       r.fail(r.get("rotor_from_stand"), "calibrates the quasi_steady rotor: needs rotor_model: quasi_steady");
   }

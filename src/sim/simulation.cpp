@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "physics/blade_element_rotor.h"
+#include "physics/blade_flap.h"
 #include "physics/blade_hinge_friction.h"
 #include "physics/blade_mass_imbalance.h"
 #include "physics/body_aero.h"
@@ -31,6 +32,7 @@ Simulation::Simulation(ModelPtr model, std::string name)
   mass_changed = apply_mass_error(model_.get()) || mass_changed;
   mass_changed = apply_blade_mass_imbalance(model_.get()) || mass_changed;
   apply_blade_hinge_friction(model_.get());
+  apply_blade_flap(model_.get());
   const mjModel* m = model_.get();
   if (has_param(m, "wind.steady_m_s")) {
     const std::vector<double> v = param_vector(m, "wind.steady_m_s");

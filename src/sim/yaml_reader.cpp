@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "io/one_line.h"
 #include "sim/model.h"
 
 namespace hongsim {
@@ -82,7 +83,7 @@ void MapReader::finish() const {
     if (!known_.count(k)) {
       std::string list;
       for (const auto& a : known_) list += (list.empty() ? "" : ", ") + a;
-      fail(kv.first, "unknown key '" + key_path(k) + "' (known here: " + list + ")");
+      fail(kv.first, "unknown key '" + io::quoted(key_path(k)) + "' (known here: " + list + ")");
     }
   }
 }

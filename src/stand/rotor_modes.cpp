@@ -9,6 +9,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "physics/blade_flap.h"
 #include "physics/rotor_geometry.h"
 #include "sim/model.h"
 #include "sim/params.h"
@@ -25,7 +26,7 @@ struct Coordinate {
   int index;
   double step;   // finite-difference step
   double unit;   // what counts as a small motion (participations are compared in it)
-  std::string group;  // hinge | hub | motor_esc | induced_inflow | battery | esc_lag
+  std::string group;  // hinge | hub | flap | motor_esc | induced_inflow | battery | esc_lag
 };
 
 double& value(mjData* d, const Coordinate& c) {
@@ -60,6 +61,13 @@ std::vector<Coordinate> coordinates(const Simulation& sim, const RotorRef& rotor
       x.push_back({Coordinate::userdata, slot.offset + k, 1e-4 * size, 0.01 * size, slot.owner});
     }
   }
+  // Flap-compliant blades (physics/blade_flap.h): their flap hinges, after everything else.
+  const mjModel* m = sim.model();
+  for (int k = 0; k < static_cast<int>(kBladesPerRotor); ++k)
+    if (const int j = blade_flap_joint(m, rotor.index, k); j >= 0) {
+      x.push_back({Coordinate::qpos, m->jnt_qposadr[j], 1e-4, 0.01, "flap"});
+      x.push_back({Coordinate::qvel, m->jnt_dofadr[j], 1e-2, 0.01 * omega, "flap"});
+    }
   return x;
 }
 
@@ -157,7 +165,9 @@ RotorModes rotor_modes(ModelPtr model, double throttle, double speed_rad_s, cons
     // leaves it still by symmetry.
     double hinge_rate = 0, hub_rate = std::abs(v[2 * kBladesPerRotor]);
     for (std::size_t b = 0; b < kBladesPerRotor; ++b) hinge_rate += std::abs(v[kBladesPerRotor + b]);
-    if (mode.per_rev > 0.02 && share_hinge > 1e-4) {
+    if (groups["flap"] > groups["hinge"] && groups["flap"] > 0.1 * total) {
+      mode.name = "flap";
+    } else if (mode.per_rev > 0.02 && share_hinge > 1e-4) {
       mode.name = hub_rate > 1e-3 * hinge_rate ? "lag_collective" : "lag_differential";
       // A perturbed hinge with dry friction sticks; what moves is MuJoCo's soft friction
       // constraint relaxing (its solref time constant, 0.02 s by default), not a lag mode.

@@ -9,7 +9,7 @@ namespace hongsim {
 nlohmann::json stand_json(const StandSweepResult& r) {
   using nlohmann::json;
   auto measurement = [](const StandMeasurement& m) {
-    return json{{"thrust_N", m.thrust_n}, {"moment_Nm", m.moment_n_m},
+    return json{{"thrust_N", m.thrust_n}, {"inplane_force_N", m.inplane_force_n}, {"moment_Nm", m.moment_n_m},
                 {"thrust_azimuth_deg", m.thrust_azimuth_deg}, {"shaft_torque_Nm", m.shaft_torque_n_m},
                 {"speed_rad_s", m.speed_rad_s}, {"motor_current_A", m.motor_current_a},
                 {"battery_current_A", m.battery_current_a}, {"hinge_peak_deg", m.hinge_peak_deg},

@@ -24,9 +24,13 @@ StandRig::StandRig(ModelPtr model, StandOptions options)
   torque_adr_ = m->sensor_adr[require_id(m, mjOBJ_SENSOR, "load_cell_torque")];
   site_ = require_id(m, mjOBJ_SITE, "load_cell");
   sim_.set_wind(&wind_);
-  // Tare: the load cell at rest carries the weight of the mount and the rotor.
+  // Tare: the load cell at rest carries the weight of the mount and the rotor. Read in static
+  // equilibrium (mj_inverse at zero acceleration), not after a first step: a flap-compliant
+  // blade (physics/blade_flap.h) starts to fall about its root at once, and a reading then
+  // misses 0.17 N of the blades' weight (the rigid rotor reads the same either way).
   sim_.reset();
-  sim_.step();
+  mju_zero(sim_.data()->qacc, m->nv);
+  mj_inverse(m, sim_.data());
   mju_copy3(tare_force_, sim_.data()->sensordata + force_adr_);
   mju_copy3(tare_torque_, sim_.data()->sensordata + torque_adr_);
 }
@@ -179,6 +183,7 @@ StandMeasurement StandRig::measure(const StandPoint& p) {
 
   StandMeasurement out{};
   out.thrust_n = f_R[2];
+  out.inplane_force_n = std::hypot(f_R[0], f_R[1]);
   out.moment_R_n_m[0] = t_R[0];
   out.moment_R_n_m[1] = t_R[1];
   out.moment_n_m = std::hypot(t_R[0], t_R[1]);

@@ -34,6 +34,7 @@ struct StandOptions {
 
 struct StandMeasurement {
   double thrust_n;               // along the shaft, from the load cell
+  double inplane_force_n;        // |force in the rotor plane|: the thrust vector's tilt
   double moment_R_n_m[2];        // in-plane moment of the rotor about its hub, rotor frame
   double moment_n_m;             // |moment_R|
   double thrust_azimuth_deg;     // where the disc carries more thrust: moment direction - 90 deg

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "physics/rotor_geometry.h"
+#include "sim/blade_flap_model.h"
 #include "sim/model_overlay.h"
 #include "sim/params.h"
 #include "sim/progress.h"
@@ -20,8 +21,9 @@ constexpr double kDeg = M_PI / 180;
 double wrap_deg(double a) { return std::remainder(a, 360.0); }
 
 ModelPtr stand_model(const StandSweepOptions& o, double dt = 0) {
-  ModelPtr m = load_model(o.model.empty() ? bundled_model("test_stand.xml") : o.model);
-  for (const auto& ov : o.overlays) apply_overlay_file(m.get(), ov);
+  ModelPtr m = load_model_with_overlays(o.model.empty() ? bundled_model("test_stand.xml") : o.model, [&](mjModel* model) {
+    for (const auto& ov : o.overlays) apply_overlay_file(model, ov);
+  });
   if (dt > 0) m->opt.timestep = dt;
   return m;
 }

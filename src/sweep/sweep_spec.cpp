@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "gap/gap_eval.h"
+#include "io/one_line.h"
 #include "sim/model_overlay.h"
 #include "sim/yaml_reader.h"
 
@@ -226,7 +227,8 @@ std::vector<std::string> job_arguments(const SweepSpec& s, const Job& j, const s
     for (const auto& [k, v] : j.params) {
       const std::string rest = k.substr(std::string("effects.").size());
       const auto dot = rest.find('.');
-      if (dot == std::string::npos) throw std::runtime_error(s.file.string() + ": axis key '" + k + "' is not effects.<effect>.<parameter>");
+      if (dot == std::string::npos)
+        throw std::runtime_error(s.file.string() + ": axis key '" + io::quoted(k) + "' is not effects.<effect>.<parameter>");
       std::vector<double> values;
       const YAML::Node n = YAML::Load(v);
       if (n.IsSequence())

@@ -40,3 +40,11 @@ std::size_t heap_bytes_in_use();
 bool allocation_counter_works();
 
 }  // namespace hongsim::test
+
+// For the no-allocation tests: the counter must work, except in the sanitizers' build, whose
+// own allocator replaces the counting one (HONGSIM_NO_ALLOC_COUNTER): there they skip.
+#ifdef HONGSIM_NO_ALLOC_COUNTER
+#define HONGSIM_REQUIRE_ALLOC_COUNTER() GTEST_SKIP() << "the sanitizers' build has no counting allocator"
+#else
+#define HONGSIM_REQUIRE_ALLOC_COUNTER() ASSERT_TRUE(::hongsim::test::allocation_counter_works())
+#endif
