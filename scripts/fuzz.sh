@@ -22,6 +22,7 @@ declare -A seeds=([scenario]="scenarios scenarios/common scenarios/gap" [overlay
 # abort_on_error: a report is a crash libFuzzer saves. Leaks are checked per input.
 export ASAN_OPTIONS="abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp"
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHONGSIM_FUZZ=ON \
   -DBUILD_TESTING=OFF >/dev/null
 cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}"

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "io/one_line.h"
 #include "sim/mujoco_errors.h"
 #include "sim/params.h"
 
@@ -28,8 +29,9 @@ std::string one_line(const char* text) {
 
 ModelPtr load_model(const std::filesystem::path& mjcf) {
   install_mujoco_handlers();
-  if (!std::filesystem::exists(mjcf))
-    throw std::runtime_error(mjcf.string() + ": no such MJCF file");
+  std::error_code ec;
+  if (!std::filesystem::exists(mjcf, ec) || ec)
+    throw std::runtime_error(io::quoted(mjcf.string(), 240) + ": no such MJCF file");
   char error[1024] = "";
   ModelPtr m(mj_loadXML(mjcf.string().c_str(), nullptr, error, sizeof(error)));
   if (!m) throw std::runtime_error(mjcf.string() + ": MJCF error: " + one_line(error));

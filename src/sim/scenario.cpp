@@ -74,7 +74,7 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
   s.name = r.text("name", file.stem().string());
   s.experiment = r.text("experiment", s.name);
   s.model = resolve_data_path(dir, r.text("model", "hong_he.xml"));
-  if (!std::filesystem::exists(s.model)) r.fail(r.get("model"), "model file not found: " + io::quoted(s.model.string(), 240));
+  if (!path_exists(s.model)) r.fail(r.get("model"), "model file not found: " + io::quoted(s.model.string(), 240));
   if (r.has("overlays")) {
     for (const auto& n : r.get("overlays")) s.overlays.push_back(resolve_data_path(dir, n.as<std::string>()));
   }
@@ -84,15 +84,15 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
   if (r.has("mixer_from_stand")) {
     // Relative to the scenario's folder, else to the working directory (a fresh stand run).
     const std::filesystem::path given = r.text("mixer_from_stand", "");
-    s.mixer_from_stand = given.is_absolute() || std::filesystem::exists(dir / given) ? dir / given : given;
-    if (!std::filesystem::exists(s.mixer_from_stand))
+    s.mixer_from_stand = given.is_absolute() || path_exists(dir / given) ? dir / given : given;
+    if (!path_exists(s.mixer_from_stand))
       r.fail(r.get("mixer_from_stand"), "stand result not found: " + io::quoted(s.mixer_from_stand.string(), 240));
   }
   s.rotor_model = r.text("rotor_model", "blade_resolved", {"blade_resolved", "quasi_steady"});
   if (r.has("rotor_from_stand")) {
     const std::filesystem::path given = r.text("rotor_from_stand", "");
-    s.rotor_from_stand = given.is_absolute() || std::filesystem::exists(dir / given) ? dir / given : given;
-    if (!std::filesystem::exists(s.rotor_from_stand))
+    s.rotor_from_stand = given.is_absolute() || path_exists(dir / given) ? dir / given : given;
+    if (!path_exists(s.rotor_from_stand))
       r.fail(r.get("rotor_from_stand"), "stand result not found: " + io::quoted(s.rotor_from_stand.string(), 240));
     if (s.rotor_model != "quasi_steady")
       r.fail(r.get("rotor_from_stand"), "calibrates the quasi_steady rotor: needs rotor_model: quasi_steady");

@@ -122,9 +122,14 @@ EffectOverlay read_inline_effects(MapReader& parent, const std::string& key) {
   return out;
 }
 
+bool path_exists(const std::filesystem::path& p) {
+  std::error_code ec;
+  return std::filesystem::exists(p, ec) && !ec;
+}
+
 std::filesystem::path resolve_data_path(const std::filesystem::path& data_dir, const std::string& p) {
   const std::filesystem::path candidate = data_dir / p;
-  if (std::filesystem::path(p).is_absolute() || std::filesystem::exists(candidate)) return candidate;
+  if (std::filesystem::path(p).is_absolute() || path_exists(candidate)) return candidate;
   return bundled_model(p);
 }
 

@@ -49,6 +49,9 @@ std::map<std::string, double> number_map(MapReader& parent, const std::string& k
 EffectOverlay read_inline_effects(MapReader& parent, const std::string& key);
 
 // A model or overlay path: relative to the data file's folder, else the bundled mjcf/ folder.
+// A path an input file named exists (any text: a name too long for the filesystem or one it
+// cannot look at is "not there", never an exception quoting it).
+bool path_exists(const std::filesystem::path& p);
 std::filesystem::path resolve_data_path(const std::filesystem::path& data_dir, const std::string& p);
 
 // Applies one --set KEY=VALUE to the document; KEY is a dotted path (effects.<effect>.<param>

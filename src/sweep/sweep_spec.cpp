@@ -84,7 +84,7 @@ SweepSpec load_sweep_spec(const std::filesystem::path& file) {
   if (r.has("base")) {
     if (s.command != "run") r.fail(r.get("base"), "key 'base': only a run sweep has a base scenario");
     s.base = file.parent_path() / r.text("base", "");
-    if (!std::filesystem::exists(s.base)) r.fail(r.get("base"), "key 'base': no file " + s.base.string());
+    if (!path_exists(s.base)) r.fail(r.get("base"), "key 'base': no file " + io::quoted(s.base.string(), 240));
   } else if (s.command == "run") {
     r.fail(root, "key 'base' is required for a run sweep (the scenario)");
   }

@@ -1,0 +1,2 @@
+base: &ase.2 !yaml
+dura 3
