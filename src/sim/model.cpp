@@ -34,7 +34,8 @@ ModelPtr load_model(const std::filesystem::path& mjcf) {
     throw std::runtime_error(io::quoted(mjcf.string(), 240) + ": no such MJCF file");
   char error[1024] = "";
   ModelPtr m(mj_loadXML(mjcf.string().c_str(), nullptr, error, sizeof(error)));
-  if (!m) throw std::runtime_error(mjcf.string() + ": MJCF error: " + one_line(error));
+  // MuJoCo's parser quotes the offending text: keep 300 bytes of its message.
+  if (!m) throw std::runtime_error(mjcf.string() + ": MJCF error: " + io::quoted(one_line(error), 300));
   try {
     validate_params(m.get());
   } catch (const std::exception& e) {

@@ -41,6 +41,8 @@ YAML::Node load_yaml(const std::filesystem::path& file, int depth) {
     throw std::runtime_error(io::quoted(file.string(), 240) + ": cannot read scenario file");
   } catch (const YAML::ParserException& e) {
     throw std::runtime_error(io::quoted(file.string(), 240) + ":" + std::to_string(e.mark.line + 1) + ": YAML error: " + e.msg);
+  } catch (const std::exception& e) {  // e.g. a directory: the stream's own error, without the file
+    throw std::runtime_error(io::quoted(file.string(), 240) + ": cannot read scenario file (" + e.what() + ")");
   }
   if (!root.IsMap()) throw std::runtime_error(io::quoted(file.string(), 240) + ": a scenario must be a YAML mapping");
   // A scenario may derive from others ("base: [common/sea.yaml, figure8.yaml]", merged in

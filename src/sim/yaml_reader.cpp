@@ -30,7 +30,7 @@ double MapReader::number(const std::string& key, double fallback, double lo, dou
   try {
     v = n.as<double>();
   } catch (const YAML::Exception&) {
-    fail(n, "key '" + key_path(key) + "': expected a number, got '" + (n.IsScalar() ? n.Scalar() : "a collection") + "'");
+    fail(n, "key '" + key_path(key) + "': expected a number, got '" + (n.IsScalar() ? io::quoted(n.Scalar()) : "a collection") + "'");
   }
   if (!std::isfinite(v) || v < lo || v > hi) {
     std::ostringstream os;
@@ -48,7 +48,7 @@ std::string MapReader::text(const std::string& key, const std::string& fallback,
   if (!allowed.empty() && !allowed.count(v)) {
     std::string list;
     for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    fail(n, "key '" + key_path(key) + "' = '" + v + "': expected one of " + list);
+    fail(n, "key '" + key_path(key) + "' = '" + io::quoted(v) + "': expected one of " + list);
   }
   return v;
 }
@@ -83,7 +83,7 @@ void MapReader::finish() const {
     if (!known_.count(k)) {
       std::string list;
       for (const auto& a : known_) list += (list.empty() ? "" : ", ") + a;
-      fail(kv.first, "unknown key '" + io::quoted(key_path(k)) + "' (known here: " + list + ")");
+      fail(kv.first, "unknown key '" + key_path(k) + "' (known here: " + list + ")");
     }
   }
 }

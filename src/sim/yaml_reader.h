@@ -5,6 +5,8 @@
 // Every error is one line naming the file, the line and the key.
 #include <yaml-cpp/yaml.h>
 
+#include "io/one_line.h"
+
 #include <array>
 #include <filesystem>
 #include <map>
@@ -22,7 +24,8 @@ class MapReader {
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& msg) const;
 
-  std::string key_path(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
+  // For messages: the dotted path to `key`, as input quoted in a message (io::quoted).
+  std::string key_path(const std::string& key) const { return io::quoted(where_.empty() ? key : where_ + "." + key, 120); }
   bool has(const std::string& key) { known_.insert(key); return static_cast<bool>(node_[key]); }
   YAML::Node get(const std::string& key) { known_.insert(key); return node_[key]; }
 
