@@ -25,7 +25,7 @@ void MapReader::fail(const YAML::Node& at, const std::string& msg) const {
 
 double MapReader::number(const std::string& key, double fallback, double lo, double hi) {
   if (!has(key)) return fallback;
-  const YAML::Node n = node_[key];
+  const YAML::Node n = lookup(key);
   double v;
   try {
     v = n.as<double>();
@@ -42,7 +42,7 @@ double MapReader::number(const std::string& key, double fallback, double lo, dou
 
 std::string MapReader::text(const std::string& key, const std::string& fallback, const std::set<std::string>& allowed) {
   if (!has(key)) return fallback;
-  const YAML::Node n = node_[key];
+  const YAML::Node n = lookup(key);
   if (!n.IsScalar()) fail(n, "key '" + key_path(key) + "': expected a string");
   const std::string v = n.Scalar();
   if (!allowed.empty() && !allowed.count(v)) {
@@ -56,15 +56,15 @@ std::string MapReader::text(const std::string& key, const std::string& fallback,
 bool MapReader::flag(const std::string& key, bool fallback) {
   if (!has(key)) return fallback;
   try {
-    return node_[key].as<bool>();
+    return lookup(key).as<bool>();
   } catch (const YAML::Exception&) {
-    fail(node_[key], "key '" + key_path(key) + "': expected true or false");
+    fail(lookup(key), "key '" + key_path(key) + "': expected true or false");
   }
 }
 
 std::array<double, 3> MapReader::vec3(const std::string& key, std::array<double, 3> fallback) {
   if (!has(key)) return fallback;
-  const YAML::Node n = node_[key];
+  const YAML::Node n = lookup(key);
   if (!n.IsSequence() || n.size() != 3) fail(n, "key '" + key_path(key) + "': expected [x, y, z]");
   std::array<double, 3> v;
   for (int i = 0; i < 3; ++i) {

@@ -26,8 +26,8 @@ class MapReader {
 
   // For messages: the dotted path to `key`, as input quoted in a message (io::quoted).
   std::string key_path(const std::string& key) const { return io::quoted(where_.empty() ? key : where_ + "." + key, 120); }
-  bool has(const std::string& key) { known_.insert(key); return static_cast<bool>(node_[key]); }
-  YAML::Node get(const std::string& key) { known_.insert(key); return node_[key]; }
+  bool has(const std::string& key) { known_.insert(key); return static_cast<bool>(lookup(key)); }
+  YAML::Node get(const std::string& key) { known_.insert(key); return lookup(key); }
 
   double number(const std::string& key, double fallback, double lo = -1e300, double hi = 1e300);
   std::string text(const std::string& key, const std::string& fallback, const std::set<std::string>& allowed = {});
@@ -40,6 +40,12 @@ class MapReader {
   const std::string& file() const { return file_; }
 
  private:
+  // Always through a const node: yaml-cpp's non-const operator[] inserts a missing key into the
+  // map, which invalidates a loop over it (a use-after-free fuzz_scenario found).
+  YAML::Node lookup(const std::string& key) const {
+    const YAML::Node& n = node_;
+    return n[key];
+  }
   YAML::Node node_;
   std::string file_, where_;
   std::set<std::string> known_;
