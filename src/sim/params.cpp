@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/one_line.h"
+
 namespace hongsim {
 namespace {
 
@@ -240,7 +242,7 @@ void validate_params(const mjModel* m) {
   for (int i = 0; i < m->nnumeric; ++i) {
     const std::string name = m->names + m->name_numericadr[i];
     const ParamSpec* spec = find_param_spec(name);
-    if (!spec) throw std::runtime_error("unknown <custom> parameter '" + name + "'");
+    if (!spec) throw std::runtime_error("unknown <custom> parameter '" + io::quoted(name) + "'");
     check_values(*spec, m->numeric_data + m->numeric_adr[i], m->numeric_size[i]);
     effects_present.insert(std::string(effect_of(name)));
   }
@@ -248,7 +250,7 @@ void validate_params(const mjModel* m) {
     const std::string name = m->names + m->name_textadr[i];
     const auto& known = text_catalog();
     if (std::find(known.begin(), known.end(), name) == known.end())
-      throw std::runtime_error("unknown <custom> text '" + name + "'");
+      throw std::runtime_error("unknown <custom> text '" + io::quoted(name) + "'");
     effects_present.insert(std::string(effect_of(name)));
   }
   // An effect present in the model must be complete: no silent defaults.
@@ -302,10 +304,10 @@ bool effect_enabled(const mjModel* m, std::string_view effect) {
 
 void set_param(mjModel* m, std::string_view name, const std::vector<double>& values) {
   const ParamSpec* spec = find_param_spec(name);
-  if (!spec) throw std::runtime_error("unknown parameter '" + std::string(name) + "'");
+  if (!spec) throw std::runtime_error("unknown parameter '" + io::quoted(name) + "'");
   const int id = numeric_id(m, name);
   if (id < 0)
-    throw std::runtime_error("parameter '" + std::string(name) + "' is not part of this model");
+    throw std::runtime_error("parameter '" + io::quoted(name) + "' is not part of this model");
   if (static_cast<int>(values.size()) != m->numeric_size[id]) {
     std::ostringstream os;
     os << "parameter '" << name << "' needs " << m->numeric_size[id] << " values, got "
