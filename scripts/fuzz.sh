@@ -38,6 +38,7 @@ for t in "${targets[@]}"; do
        -artifact_prefix="$artifacts" > "out/fuzz/$t.log" 2>&1; then
     status=1
     echo "fuzz_$t: FOUND SOMETHING (out/fuzz/$t.log, $artifacts)"
+    grep -E "ERROR|SUMMARY|^    #[0-9]+ .* in hongsim" "out/fuzz/$t.log" | head -20 || true
   fi
   stats=$(grep -E "^stat::(number_of_executed_units|peak_rss_mb)" "out/fuzz/$t.log" | tr '\n' ' ')
   cov=$(grep -oE "cov: [0-9]+ ft: [0-9]+" "out/fuzz/$t.log" | tail -1)
