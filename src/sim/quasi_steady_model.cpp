@@ -7,6 +7,7 @@
 
 #include "physics/rotor_geometry.h"
 #include "sim/mjcf_document.h"
+#include "sim/params.h"
 
 namespace hongsim {
 namespace {
@@ -67,6 +68,7 @@ std::string quasi_steady_mjcf(const std::filesystem::path& mjcf, const QuasiStea
   mj_forward(m, data.get());
   const std::vector<RotorRef> rotors = find_rotors(m);
   if (rotors.empty()) throw std::runtime_error(where + "no rotor1_hub");
+  const double radius = has_param(m, "blade_element.tip_radius") ? param(m, "blade_element.tip_radius") : 0.1;
 
   std::set<std::string> removed;      // names of bodies and joints that go
   std::vector<bool> drop_qpos(m->nq, false), drop_dof(m->nv, false);
@@ -123,6 +125,17 @@ std::string quasi_steady_mjcf(const std::filesystem::path& mjcf, const QuasiStea
       inertial->SetAttribute("fullinertia", numbers(std::vector<double>(in.inertia, in.inertia + 6)).c_str());
       e->InsertFirstChild(inertial);
       e->InsertFirstChild(doc.xml().NewComment(" quasi_steady: hub and blades as one rigid body (at zero hinge angles) "));
+      // For the videos: a translucent disc where the blades were (visual only; the inertial
+      // above makes its mass irrelevant).
+      XMLElement* disc = doc.xml().NewElement("geom");
+      disc->SetAttribute("type", "cylinder");
+      disc->SetAttribute("size", numbers({radius, 0.001}).c_str());
+      disc->SetAttribute("contype", "0");
+      disc->SetAttribute("conaffinity", "0");
+      disc->SetAttribute("group", "1");
+      disc->SetAttribute("mass", "0");
+      disc->SetAttribute("rgba", "0.6 0.6 0.65 0.2");
+      e->InsertEndChild(disc);
     }
     return false;
   });
