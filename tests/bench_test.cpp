@@ -12,6 +12,16 @@
 namespace hongsim {
 namespace {
 
+// bench.json as write_bench_json writes it, read back.
+nlohmann::json written_json(const std::vector<BenchResult>& results, const BenchOptions& o) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hongsim_bench_test_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  write_bench_json(results, o, dir / "bench.json");
+  const nlohmann::json j = io::read_json(dir / "bench.json");
+  std::filesystem::remove_all(dir);
+  return j;
+}
+
 TEST(Bench, ShortRunWritesTheIssueFields) {
   BenchOptions o;
   o.models = {"stand", "hong_he"};
@@ -35,11 +45,7 @@ TEST(Bench, ShortRunWritesTheIssueFields) {
   ASSERT_EQ(hh.rotor_thrust_n.size(), 2u);
   for (double t : hh.rotor_thrust_n) EXPECT_NEAR(t, 11.0, 2.0);  // spinning at ~hover
 
-  const auto dir = std::filesystem::temp_directory_path() / ("hongsim_bench_test_" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  write_bench_json(results, o, dir / "bench.json");
-  const nlohmann::json j = io::read_json(dir / "bench.json");
-  std::filesystem::remove_all(dir);
+  const nlohmann::json j = written_json(results, o);
   ASSERT_EQ(j["models"].size(), 2u);
   for (const auto& m : j["models"]) {
     for (const char* key : {"name", "dt", "steps_per_s", "rtf", "bare_rtf", "overhead_ratio", "peak_rss_mb"})
@@ -81,11 +87,7 @@ TEST(Bench, QuasiSteadyRowIsMeasuredAgainstTheBladeResolvedOne) {
   EXPECT_DOUBLE_EQ(q.dt, 1e-3);
   EXPECT_EQ(q.nbody, results[0].nbody - 4);  // no blades
   for (double t : q.rotor_thrust_n) EXPECT_NEAR(t, 11.0, 4.0);  // flying
-  const auto dir = std::filesystem::temp_directory_path() / ("hongsim_bench_qs_" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  write_bench_json(results, o, dir / "bench.json");
-  const nlohmann::json j = io::read_json(dir / "bench.json");
-  std::filesystem::remove_all(dir);
+  const nlohmann::json j = written_json(results, o);
   const nlohmann::json& targets = j["models"][1]["targets"];
   EXPECT_EQ(targets["against"], "figure8_sea");
   EXPECT_GT(targets["rtf_ratio"].get<double>(), 1.0);  // measured 5.7
