@@ -19,6 +19,7 @@
 #include <utility>
 
 #include "gap/measured_log.h"
+#include "gap/measured_metrics.h"
 #include "gap/stand_log.h"
 #include "io/one_line.h"
 #include "physics/rotor_geometry.h"
@@ -30,7 +31,7 @@
 
 namespace hongsim::fuzz {
 
-enum class Reader { scenario, overlay, flight_log, stand_log, sweep_spec, mjcf };
+enum class Reader { scenario, overlay, flight_log, stand_log, sweep_spec, mjcf, measured_metrics };
 
 // This process's own folder for the inputs, in memory where there is /dev/shm; removed at exit.
 inline const std::filesystem::path& scratch_dir() {
@@ -103,6 +104,13 @@ inline std::optional<std::string> feed(Reader reader, std::string_view data) {
         write_input("base.yaml", base);
         const sweep::SweepSpec s = sweep::load_sweep_spec(write_input("sweep.yaml", spec));
         for (const auto& job : sweep::expand_jobs(s)) sweep::job_arguments(s, job, scratch_dir() / "out");
+        break;
+      }
+      case Reader::measured_metrics: {
+        // A run metric names a scenario: the part after the cut is "base.yaml".
+        const auto [metrics, scenario] = split_two(data);
+        write_input("base.yaml", scenario);
+        gap::load_measured_metrics(write_input("metrics.yaml", metrics));
         break;
       }
       case Reader::mjcf: {

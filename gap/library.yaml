@@ -31,6 +31,14 @@ entries:
     experiments: [stand/ident_stand.yaml, gap/ident_hover_sea.yaml]
     separates: the moment turns by omega tau, growing with rotor speed (the stand's cyclic at 362 and 783 rad/s, the climb) where a fixed offset does not
 
+  - name: command_latency
+    description: transport delay between the mixer's throttle command and the voltage the motor sees (output scheduling, DShot frame, ESC input processing), which shifts the cyclic's phase by omega times the delay and delays every thrust change
+    source: DShot600 frame 26.7 us + ESC processing (bundled 0.05 ms, paper); an output driver or ESC firmware that buffers a frame, and PULSAR's commented-out lag law (lawrence-cn/PULSAR_PX4, swashplateless driver, rpm * 0.0228 - 41.965 deg = 3.8 ms of delay), put the whole chain at up to a few ms; 0-5 ms (estimate)
+    parameters:
+      - {key: motor_esc.latency_s, absent: 0.00005, range: [0, 0.005]}
+    experiments: [stand/ident_stand.yaml, gap/ident_hover_sea.yaml]
+    separates: the thrust response to a throttle step starts late by the delay (U vs rotor_speed); an encoder delay turns the cyclic alike but leaves the collective on time
+
   - name: encoder_offset
     description: residual encoder mounting offset after calibration, which rotates the cyclic moment's axis
     source: PULSAR calibration of the AS5600 zero on a 6-axis stand; a residual of a few degrees (12-bit quantisation 0.09 deg, magnet placement); -10..10 deg catalogue, bundled 0.5 deg
@@ -150,3 +158,48 @@ entries:
       - {key: mass_error.delta_kg, absent: 0, range: [0, 0.4]}
     experiments: [gap/ident_hover_sea.yaml, gap/ident_hover_cea.yaml]
     separates: the hover throttle and current rise on both rotors alike; no trim moment
+
+  # The airframe in fixed-wing flight (issue 14, case B): every size and polar value of the wing
+  # is an estimate (docs/airframe.md), so each is a candidate for what Table I's 9 A cruise says
+  # the model lacks. Excited by the 9 m/s cruise and the transition, not by hover. The wing's
+  # chord and its place along the body are not here: the model checks its aerodynamics against
+  # the airframe's geoms, so they need a generated model variant, not an overlay.
+  - name: wing_stall
+    description: the main wing's stall angle, i.e. its maximum lift (and where the flat-plate branch takes over)
+    source: bundled 14 deg for a thin section at Re ~1.3e5 (9 m/s, 0.22 m); low-Re sections stall at 10-14 deg, parts of the wing in the slipstream later (delayed separation); 10-20 deg
+    parameters:
+      - {key: wing_aero.wing.alpha_stall_deg, absent: 14, range: [10, 20]}
+    experiments: [cruise_sea.yaml, transition_sea.yaml]
+    separates: lift near and past stall only (cruise trim at high incidence, the transition's end); the linear range is unchanged
+
+  - name: wing_camber
+    description: the main wing's section lift at zero incidence (camber), which raises its maximum lift
+    source: bundled 0 (symmetric section, an estimate); cambered low-Re sections (2-4 % camber) have cl0 0.2-0.5; 0-0.5
+    parameters:
+      - {key: wing_aero.wing.cl0, absent: 0, range: [0, 0.5]}
+    experiments: [cruise_sea.yaml, transition_sea.yaml]
+    separates: lift at every incidence rises by the same amount, with a nose-down pitching trim
+
+  - name: wing_profile_drag
+    description: the main wing's profile drag at zero lift (surface finish, gaps, the motor pods' interference)
+    source: bundled 0.02; low-Re wings 0.01-0.04 (Selig's low-speed airfoil data); 0.008-0.05
+    parameters:
+      - {key: wing_aero.wing.cd0, absent: 0.02, range: [0.008, 0.05]}
+    experiments: [cruise_sea.yaml, transition_sea.yaml]
+    separates: the power needed at speed; lift and the trim are unchanged
+
+  - name: jet_lift
+    description: the share of the slipstream's momentum the wing turns into lift (jet-flap / deflected-slipstream augmentation)
+    source: bundled 0.5 (estimate, docs/aerodynamics.md); deflected-slipstream wing tests (Kuhn & Draper, NACA TR 1263) span roughly 0.2-1; 0.2-1.0
+    parameters:
+      - {key: propwash.jet_lift_factor, absent: 0.5, range: [0.2, 1.0]}
+    experiments: [transition_sea.yaml, cruise_sea.yaml]
+    separates: lift grows with thrust at low speed (the transition), less in cruise where the freestream dominates
+
+  - name: canard_incidence
+    description: the canard's incidence, as its section lift at zero body incidence (cl0 = cl_alpha x incidence)
+    source: bundled 0 (set at zero incidence, an estimate); +-5 deg of rigging on a 5.5 /rad section is +-0.48; -0.5..0.5
+    parameters:
+      - {key: wing_aero.canard.cl0, absent: 0, range: [-0.5, 0.5]}
+    experiments: [cruise_sea.yaml, transition_sea.yaml]
+    separates: a pitch trim moment that grows with the dynamic pressure; little lift

@@ -15,10 +15,11 @@ seconds="${1:-600}"
 runs="${2:--1}"
 seed_arg=()
 if [ -n "${FUZZ_SEED:-}" ]; then seed_arg=(-seed="$FUZZ_SEED"); fi
-read -r -a targets <<< "${FUZZ_TARGETS:-scenario overlay flight_log stand_log sweep_spec mjcf}"
+read -r -a targets <<< "${FUZZ_TARGETS:-scenario overlay flight_log stand_log sweep_spec mjcf measured_metrics}"
 # Seeds: the repo's own files of each kind, plus fuzz/corpus/<target> (two-file inputs, logs).
 declare -A seeds=([scenario]="scenarios scenarios/common scenarios/gap" [overlay]="gap/examples"
-                  [sweep_spec]="scenarios/sweeps" [mjcf]="mjcf" [flight_log]="" [stand_log]="")
+                  [sweep_spec]="scenarios/sweeps" [mjcf]="mjcf" [flight_log]="" [stand_log]=""
+                  [measured_metrics]="measured")
 # abort_on_error: a report is a crash libFuzzer saves. Leaks are checked per input.
 export ASAN_OPTIONS="abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"

@@ -17,7 +17,8 @@ TEST(FuzzRegression, EveryRecordedInputIsRejectedWithAOneLineError) {
   const std::map<std::string, fuzz::Reader> readers = {
       {"scenario", fuzz::Reader::scenario},     {"overlay", fuzz::Reader::overlay},
       {"flight_log", fuzz::Reader::flight_log}, {"stand_log", fuzz::Reader::stand_log},
-      {"sweep_spec", fuzz::Reader::sweep_spec}, {"mjcf", fuzz::Reader::mjcf}};
+      {"sweep_spec", fuzz::Reader::sweep_spec}, {"mjcf", fuzz::Reader::mjcf},
+      {"measured_metrics", fuzz::Reader::measured_metrics}};
   const std::filesystem::path root = std::filesystem::path(HONGSIM_SOURCE_DIR) / "fuzz" / "regressions";
   int replayed = 0;
   for (const auto& dir : std::filesystem::directory_iterator(root)) {

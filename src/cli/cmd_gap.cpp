@@ -11,7 +11,7 @@ void add_gap_command(CLI::App& app) {
       "gap", "Find where the model and a measured flight or stand log disagree, name the missing effect from gap/library.yaml, fit it "
              "(Ceres, simulator in the loop), write it as a model overlay and show the gap shrink on held-out data");
   struct Args {
-    std::string measured, scenario, stand, holdout, out = "out/gap", library, compare = "both";
+    std::string measured, metrics, scenario, stand, holdout, out = "out/gap", library, compare = "both";
     std::vector<std::string> models, sets, entries;
     int threads = 2, bootstrap = 200, max_iterations = 8;
     double alpha = 1e-3, rate = 50;
@@ -22,11 +22,16 @@ void add_gap_command(CLI::App& app) {
   cmd->add_option("--measured", a->measured,
                   "measured flight log (CSV, DESIGN 7 columns; servo_pos optional), or with --stand a stand log "
                   "(t, C, A, phi, rotor_angle, rotor_speed, force_xyz, torque_xyz, battery_v, battery_a)")
-      ->required()->check(CLI::ExistingFile);
+      ->check(CLI::ExistingFile);
+  auto* metrics = cmd->add_option("--metrics", a->metrics,
+                                  "or: measured metrics (YAML: value, sigma, source and how the simulator computes each; "
+                                  "measured/*.yaml), the experiments named in the file")
+                      ->check(CLI::ExistingFile);
   auto* scenario = cmd->add_option("--scenario", a->scenario, "the flight the log comes from (scenario YAML)")->check(CLI::ExistingFile);
   auto* stand = cmd->add_option("--stand", a->stand, "or: the stand protocol the stand log comes from (YAML)")->check(CLI::ExistingFile);
   scenario->excludes(stand);
   stand->excludes(scenario);
+  metrics->excludes(scenario)->excludes(stand);
   cmd->add_option("--compare", a->compare,
                   "flights: output (re-flown closed loop), equation (model driven along the measured trajectory) or both")
       ->capture_default_str()->check(CLI::IsMember({"output", "equation", "both"}));
@@ -48,7 +53,12 @@ void add_gap_command(CLI::App& app) {
   cmd->callback([a] {
     gap::GapOptions o;
     o.measured = a->measured;
-    if (a->scenario.empty() && a->stand.empty()) throw std::runtime_error("gap: give the experiment with --scenario or --stand");
+    o.metrics = a->metrics;
+    if (a->measured.empty() == a->metrics.empty()) throw std::runtime_error("gap: give the measured data with --measured or --metrics");
+    if (!a->metrics.empty() && !a->holdout.empty())
+      throw std::runtime_error("gap: --holdout is for logs; held-out metrics are marked 'holdout: true' in the metrics file");
+    if (a->measured.size() && a->scenario.empty() && a->stand.empty())
+      throw std::runtime_error("gap: give the experiment with --scenario or --stand");
     o.scenario = a->scenario;
     o.stand_protocol = a->stand;
     o.compare = a->compare;

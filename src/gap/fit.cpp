@@ -161,7 +161,7 @@ FitResult fit_parameters(const FitProblem& p) {
   }
   const double n = static_cast<double>(r0.size());
   const double floor_ss = p.floor_ss > 0 ? p.floor_ss : n;
-  const double variance = 2 * out.cost_final / std::max(1.0, floor_ss - k);  // per unit floor
+  const double variance = p.known_scale ? 1.0 : 2 * out.cost_final / std::max(1.0, floor_ss - k);  // per unit floor
   out.covariance = cov * variance * p.kappa;
   out.sigma.resize(k);
   for (int c = 0; c < k; ++c) out.sigma[c] = std::sqrt(std::max(0.0, out.covariance(c, c)));

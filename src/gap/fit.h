@@ -22,6 +22,9 @@ struct FitProblem {
   ResidualFunction residual;
   double kappa = 1;                   // variance inflation of the residual (gap/selection.h)
   double floor_ss = 0;                // its expected sum of squares when the model is right
+  // The residual is in units of its own known standard deviation (measured metrics): the
+  // covariance is (J'J)^-1 as it stands, not rescaled by the fit's residual variance.
+  bool known_scale = false;
   int threads = 2;
   int max_iterations = 8;
 };

@@ -12,11 +12,13 @@
 #include <utility>
 
 #include "gap/channels.h"
+#include "gap/components.h"
 #include "gap/effect_library.h"
 #include "gap/fit.h"
 #include "gap/flight_experiment.h"
 #include "gap/gap_report.h"
 #include "gap/localise.h"
+#include "gap/metrics_gap.h"
 #include "gap/replay.h"
 #include "gap/stand_experiment.h"
 #include "gap/statistics.h"
@@ -38,64 +40,6 @@ constexpr int kCoarseIterations = 12; // ... of a fit on the coarse channels alo
 constexpr int kMaxRivals = 2;        // further candidates a step may fit besides the linear best
 constexpr double kRivalShare = 0.8;  // ... if each explains this share of the best's, linearly
 constexpr int kScanPoints = 5;       // a scalar entry's range is probed at 6 points (ends included)
-
-// One fitted component of a library entry.
-struct Component {
-  int entry;
-  std::string key;   // parameter name
-  int index;         // component within the parameter
-  double lo, hi, baseline;
-  std::string label() const { return key + (index >= 0 ? "[" + std::to_string(index) + "]" : ""); }
-};
-
-// An entry whose parameters the experiment's model does not have (the stand carries no elevons
-// and no airframe) cannot act on it: with `skip_missing` it is left out and listed, else it is an
-// error in the library.
-std::vector<Component> components(EffectLibrary& lib, const mjModel* m, bool skip_missing, std::vector<std::string>* skipped) {
-  std::vector<LibraryEntry> kept;
-  for (const auto& e : lib.entries) {
-    bool has_all = true;
-    for (const auto& p : e.parameters) has_all = has_all && has_param(m, p.key);
-    if (has_all || !skip_missing) kept.push_back(e);
-    else skipped->push_back(e.name);
-  }
-  lib.entries = kept;
-  std::vector<Component> out;
-  for (int e = 0; e < static_cast<int>(lib.entries.size()); ++e)
-    for (const auto& p : lib.entries[e].parameters) {
-      if (!has_param(m, p.key))
-        throw std::runtime_error(lib.file.string() + ": entry '" + lib.entries[e].name + "': the model has no parameter '" +
-                                 p.key + "'");
-      if (!p.fit) continue;
-      const auto v = param_vector(m, p.key);
-      for (int i = 0; i < p.size(); ++i)
-        out.push_back({e, p.key, p.size() > 1 ? i : -1, p.lo, p.hi, v.at(i)});
-    }
-  return out;
-}
-
-// Overlay setting the components of the entries in `use` to `theta` (others at baseline).
-EffectOverlay overlay_for(const std::vector<Component>& comps, const std::vector<int>& use, const std::vector<double>& theta) {
-  std::map<std::string, std::vector<double>> values;
-  for (const auto& c : comps) {
-    auto& v = values[c.key];
-    v.resize(std::max<std::size_t>(v.size(), c.index < 0 ? 1 : c.index + 1));
-    v[c.index < 0 ? 0 : c.index] = c.baseline;
-  }
-  std::map<std::string, bool> touched;
-  for (std::size_t k = 0; k < use.size(); ++k) {
-    const Component& c = comps[use[k]];
-    values[c.key][c.index < 0 ? 0 : c.index] = theta[k];
-    touched[c.key] = true;
-  }
-  EffectOverlay o;
-  for (const auto& [key, v] : values) {
-    if (!touched.count(key)) continue;
-    const auto [effect, param] = split_param_name(key);
-    o[effect][param] = v;
-  }
-  return o;
-}
 
 struct ChannelStats {
   double scale = 0;       // normalisation: the rms of a model-vs-model difference
@@ -164,6 +108,7 @@ std::unique_ptr<Experiment> make_experiment(const GapOptions& o, const EffectOve
 }  // namespace
 
 GapResult run_gap(const GapOptions& o) {
+  if (!o.metrics.empty()) return run_metrics_gap(o);
   const auto wall_start = std::chrono::steady_clock::now();
   if (o.out_dir.empty()) throw std::runtime_error("gap: no output directory");
   EffectLibrary lib = load_library(o.library.empty() ? bundled_library_path() : o.library);
@@ -190,7 +135,7 @@ GapResult run_gap(const GapOptions& o) {
   // baselines and the held parameters' values come from.
   ModelPtr nominal_model = ex.nominal_model();
   std::vector<std::string> not_applicable;
-  const std::vector<Component> comps = components(lib, nominal_model.get(), ex.kind() == "stand", &not_applicable);
+  const std::vector<Component> comps = library_components(lib, {nominal_model.get()}, ex.kind() == "stand", &not_applicable);
   if (comps.empty()) throw std::runtime_error("gap: no library entry acts on this " + ex.kind() + " experiment");
   const int P = static_cast<int>(comps.size());
   // Probes of each component: a vector component (an offset, a wind, a bias) gets a secant point
@@ -247,7 +192,7 @@ GapResult run_gap(const GapOptions& o) {
         null_records[i - 1] = ex.simulate({}, o.model_seed + i, dir);
       } else {
         const Probe& pr = probes[i - first_probe];
-        const auto run = ex.run_model(overlay_for(comps, {pr.k}, {pr.value}), o.model_seed, dir);
+        const auto run = ex.run_model(components_overlay(comps, {pr.k}, {pr.value}), o.model_seed, dir);
         y[i] = ex.model_channels(run, measured, grid);
       }
     } catch (const std::exception& e) {
@@ -415,7 +360,7 @@ GapResult run_gap(const GapOptions& o) {
   auto replay_at = [&](const std::vector<int>& use_k, const std::vector<double>& theta, Experiment::ModelRun& run,
                        const std::vector<ChannelStats>& stats) {
     const int id = fit_calls++;
-    run = ex.run_model(overlay_for(comps, use_k, theta), o.model_seed, work / ("fit" + std::to_string(id)));
+    run = ex.run_model(components_overlay(comps, use_k, theta), o.model_seed, work / ("fit" + std::to_string(id)));
     return Eigen::VectorXd(stack(rows_where(experiment_residual(ch, y_meas, ex.model_channels(run, measured, grid)), train), stats));
   };
   auto evaluate = [&](const std::vector<int>& use_k, const std::vector<double>& theta, const std::vector<ChannelStats>& stats) {
@@ -627,7 +572,7 @@ GapResult run_gap(const GapOptions& o) {
   // more, and against the nominal floor a right fit of com_offset still left 1.8x.
   std::vector<double> floor_ratio(C, 1.0);
   if (!use.empty()) {
-    const EffectOverlay fitted_extra = overlay_for(comps, use, theta_fit);
+    const EffectOverlay fitted_extra = components_overlay(comps, use, theta_fit);
     std::vector<Eigen::MatrixXd> diffs(kNullRecords);
     run_parallel(kNullRecords, o.threads, [&](int k) {
       const io::FlightLog rec = ex.simulate(fitted_extra, o.model_seed + 1 + k, work / ("fitted_floor" + std::to_string(k)));
@@ -679,7 +624,7 @@ GapResult run_gap(const GapOptions& o) {
   EffectOverlay fitted_overlay;
   nlohmann::json named = nlohmann::json::array();
   if (!use.empty()) {
-    fitted_overlay = overlay_for(comps, use, theta_fit);
+    fitted_overlay = components_overlay(comps, use, theta_fit);
     for (const auto& s : steps_taken) {
       const LibraryEntry& e = lib.entries[s.entry];
       NamedEffect ne;

@@ -26,6 +26,9 @@ namespace hongsim::gap {
 
 struct GapOptions {
   std::filesystem::path measured, out_dir;
+  // Or: measured metrics (gap/measured_metrics.h) instead of a log; the experiment is then in
+  // the file (gap/metrics_gap.h), and scenario, stand_protocol, compare and holdout are unused.
+  std::filesystem::path metrics;
   // The experiment the record comes from: a flight scenario, or a stand protocol
   // (gap/stand_protocol.h), whose record is then a stand log (gap/stand_log.h). One of the two.
   std::filesystem::path scenario, stand_protocol;

@@ -52,15 +52,7 @@ const StandSegment& StandProtocol::segment_at(double t_s) const {
 
 StandProtocol load_stand_protocol(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   const std::string f = file.string();
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(f);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(f + ": cannot read stand protocol");
-  } catch (const YAML::ParserException& e) {
-    throw std::runtime_error(f + ":" + std::to_string(e.mark.line + 1) + ": YAML error: " + e.msg);
-  }
-  if (!root.IsMap()) throw std::runtime_error(f + ": a stand protocol must be a YAML mapping");
+  YAML::Node root = load_yaml_mapping(file, "stand protocol");
   for (const auto& o : overrides) apply_override(root, o, f);
 
   const std::filesystem::path dir = file.parent_path();
@@ -70,15 +62,7 @@ StandProtocol load_stand_protocol(const std::filesystem::path& file, const std::
   p.name = r.text("name", file.stem().string());
   p.model = resolve_data_path(dir, r.text("model", "test_stand.xml"));
   if (!std::filesystem::exists(p.model)) r.fail(r.get("model"), "model file not found: " + p.model.string());
-  if (r.has("overlays")) {
-    const YAML::Node list = r.get("overlays");
-    if (!list.IsSequence()) r.fail(list, "key 'overlays': expected a list of overlay files");
-    for (const auto& n : list) {
-      if (!n.IsScalar()) r.fail(n, "key 'overlays': expected file names");
-      p.overlays.push_back(resolve_data_path(dir, n.as<std::string>()));
-      if (!std::filesystem::exists(p.overlays.back())) r.fail(n, "overlay file not found: " + p.overlays.back().string());
-    }
-  }
+  p.overlays = overlay_file_list(r, "overlays", dir);
   p.effects = read_inline_effects(r, "effects");
   p.spin_up_s = r.number("spin_up", p.spin_up_s, 0.05, 10);
   p.load_cell_rate_hz = r.number("load_cell_rate_hz", p.load_cell_rate_hz, 10, 10000);

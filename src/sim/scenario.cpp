@@ -34,17 +34,7 @@ YAML::Node merge(const YAML::Node& base, const YAML::Node& derived) {
 
 YAML::Node load_yaml(const std::filesystem::path& file, int depth) {
   if (depth > 8) throw std::runtime_error(io::quoted(file.string(), 240) + ": 'base' chain too deep (a cycle?)");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(io::quoted(file.string(), 240) + ": cannot read scenario file");
-  } catch (const YAML::ParserException& e) {
-    throw std::runtime_error(io::quoted(file.string(), 240) + ":" + std::to_string(e.mark.line + 1) + ": YAML error: " + e.msg);
-  } catch (const std::exception& e) {  // e.g. a directory: the stream's own error, without the file
-    throw std::runtime_error(io::quoted(file.string(), 240) + ": cannot read scenario file (" + e.what() + ")");
-  }
-  if (!root.IsMap()) throw std::runtime_error(io::quoted(file.string(), 240) + ": a scenario must be a YAML mapping");
+  YAML::Node root = load_yaml_mapping(file, "scenario");
   // A scenario may derive from others ("base: [common/sea.yaml, figure8.yaml]", merged in
   // order) and change a few keys.
   if (const YAML::Node base = root["base"]) {

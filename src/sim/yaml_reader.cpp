@@ -133,6 +133,47 @@ std::filesystem::path resolve_data_path(const std::filesystem::path& data_dir, c
   return bundled_model(p);
 }
 
+YAML::Node load_yaml_mapping(const std::filesystem::path& file, const std::string& what) {
+  const std::string f = io::quoted(file.string(), 240);
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::BadFile&) {
+    throw std::runtime_error(f + ": cannot read " + what + " file");
+  } catch (const YAML::ParserException& e) {
+    throw std::runtime_error(f + ":" + std::to_string(e.mark.line + 1) + ": YAML error: " + e.msg);
+  } catch (const std::exception& e) {  // e.g. a directory: the stream's own error, without the file
+    throw std::runtime_error(f + ": cannot read " + what + " file (" + e.what() + ")");
+  }
+  if (!root.IsMap()) throw std::runtime_error(f + ": a " + what + " must be a YAML mapping");
+  return root;
+}
+
+std::vector<std::string> string_list(MapReader& r, const std::string& key) {
+  std::vector<std::string> out;
+  if (!r.has(key)) return out;
+  const YAML::Node n = r.get(key);
+  if (!n.IsSequence()) r.fail(n, "key '" + r.key_path(key) + "': expected a list of strings");
+  for (const auto& x : n) {
+    if (!x.IsScalar()) r.fail(x, "key '" + r.key_path(key) + "': expected a list of strings");
+    out.push_back(x.Scalar());
+  }
+  return out;
+}
+
+std::vector<std::filesystem::path> overlay_file_list(MapReader& r, const std::string& key, const std::filesystem::path& data_dir) {
+  std::vector<std::filesystem::path> out;
+  if (!r.has(key)) return out;
+  const YAML::Node list = r.get(key);
+  if (!list.IsSequence()) r.fail(list, "key '" + r.key_path(key) + "': expected a list of overlay files");
+  for (const auto& n : list) {
+    if (!n.IsScalar()) r.fail(n, "key '" + r.key_path(key) + "': expected file names");
+    out.push_back(resolve_data_path(data_dir, n.Scalar()));
+    if (!path_exists(out.back())) r.fail(n, "overlay file not found: " + io::quoted(out.back().string(), 240));
+  }
+  return out;
+}
+
 void apply_override(YAML::Node& root, const std::string& assignment, const std::string& file) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)

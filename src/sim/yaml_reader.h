@@ -12,6 +12,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "sim/model_overlay.h"
 
@@ -50,6 +51,17 @@ class MapReader {
   std::string file_, where_;
   std::set<std::string> known_;
 };
+
+// A data file's root mapping; `what` names the kind in errors ("scenario", "stand protocol"):
+// unreadable, a YAML error (with its line) or not a mapping is one line naming the file.
+YAML::Node load_yaml_mapping(const std::filesystem::path& file, const std::string& what);
+
+// A list of strings (`set: [duration=5]`); empty if the key is absent.
+std::vector<std::string> string_list(MapReader& r, const std::string& key);
+
+// A list of overlay files (`overlays: [a.yaml]`), resolved as resolve_data_path does; each
+// must exist.
+std::vector<std::filesystem::path> overlay_file_list(MapReader& r, const std::string& key, const std::filesystem::path& data_dir);
 
 // A mapping of names to numbers (`control:`, `mixer:`); empty if the key is absent.
 std::map<std::string, double> number_map(MapReader& parent, const std::string& key);

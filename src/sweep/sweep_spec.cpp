@@ -33,18 +33,6 @@ std::string flow(const YAML::Node& n) {
   return e.c_str();
 }
 
-std::vector<std::string> strings(MapReader& r, const std::string& key) {
-  std::vector<std::string> out;
-  if (!r.has(key)) return out;
-  const YAML::Node n = r.get(key);
-  if (!n.IsSequence()) r.fail(n, "key '" + r.key_path(key) + "': expected a list of strings");
-  for (const auto& x : n) {
-    if (!x.IsScalar()) r.fail(x, "key '" + r.key_path(key) + "': expected a list of strings");
-    out.push_back(x.Scalar());
-  }
-  return out;
-}
-
 // The numbers of a scalar or a list (a random axis's bounds).
 std::vector<double> numbers(MapReader& r, const YAML::Node& n, const std::string& key) {
   std::vector<double> out;
@@ -69,12 +57,7 @@ std::vector<double> numbers(MapReader& r, const YAML::Node& n, const std::string
 }  // namespace
 
 SweepSpec load_sweep_spec(const std::filesystem::path& file) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(file.string() + ": " + e.what());
-  }
+  const YAML::Node root = load_yaml_mapping(file, "sweep spec");
   SweepSpec s;
   s.file = file;
   MapReader r(root, file.string(), "");
@@ -88,9 +71,9 @@ SweepSpec load_sweep_spec(const std::filesystem::path& file) {
   } else if (s.command == "run") {
     r.fail(root, "key 'base' is required for a run sweep (the scenario)");
   }
-  s.set = strings(r, "set");
+  s.set = string_list(r, "set");
   if (!s.set.empty() && s.command != "run") r.fail(r.get("set"), "key 'set': only a run sweep takes scenario overrides");
-  s.args = strings(r, "args");
+  s.args = string_list(r, "args");
   s.draw_seed = static_cast<std::uint64_t>(r.number("seed", 1, 0, 9.0e15));
   if (r.has("seeds")) {
     const YAML::Node n = r.get("seeds");
