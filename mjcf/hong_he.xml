@@ -36,7 +36,9 @@
   <include file="airframe_aero.xml"/>
 
   <compiler angle="degree" autolimits="true"/>
-  <size nuserdata="128"/>
+  <!-- hongsim's effect state (sim/state_layout.h); each rotor's ESC command delay line
+       takes latency / dt slots. -->
+  <size nuserdata="512"/>
   <visual>
     <global offwidth="1280" offheight="720"/>
     <quality shadowsize="4096"/>

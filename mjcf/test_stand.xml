@@ -5,7 +5,9 @@
   <include file="environment.xml"/>
   <include file="rotor.xml"/>
   <include file="powertrain.xml"/>
-  <size nuserdata="64"/>
+  <!-- hongsim's effect state (sim/state_layout.h); the ESC's command delay line takes
+       latency / dt slots: 512 holds 10 ms (the catalogue's maximum) at the dt study's 25 us. -->
+  <size nuserdata="512"/>
   <compiler angle="degree" autolimits="true"/>
   <visual>
     <global offwidth="1280" offheight="720"/>

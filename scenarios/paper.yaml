@@ -79,7 +79,10 @@ comparisons:
        plate normal force cd90 1.0 / 1.2 / 1.5 -66.4 / -67.3 / -68.3; slipstream jet_lift_factor 0.3 / 0.5 /
        0.7 -64.6 (9.6 m/s reached before -65 deg) / -67.3 / -70.1. The bundled values were set before the
        transition was flown and are kept. The pod and gear aerodynamics (body_aero, session 6) add +0.04 N m
-       nose-up at 9.6 m/s but also 0.4 N of drag: 9.6 m/s comes 20 ms later, 2.36 instead of 2.34 deg."}
+       nose-up at 9.6 m/s but also 0.4 N of drag: 9.6 m/s comes 20 ms later, 2.36 instead of 2.34 deg.
+       Held out in hongsim gap --metrics measured/table1_cruise.yaml (docs/validation.md): unexplained with the
+       cruise current; the measured drive-chain delay of PULSAR's rotor (4.45 ms, case A there) with the paper's
+       constant gamma0 would take it to -74.5 deg."}
   - {id: transition.speed_max_m_s, metric: speed_max_m_s, sea: transition_sea.yaml, paper_sea: 9.6, sea_min: 9.0,
      why: "The flight ends at the paper's final speed (stop_at_speed 9.6): reached."}
   - {id: transition.roll_err_max_deg, metric: roll_err_max_deg, sea: transition_sea.yaml, paper_sea: 5.3}
@@ -97,5 +100,7 @@ comparisons:
        the gap under the transition's: level flight at 9 m/s on the wing alone needs C_L ~1.4 on this area,
        twice the model's maximum (0.68). A larger wing with the same polar makes cruise and transition worse
        (chord 0.30 m: 25-28 A, pitch_min -69 to -80 deg; docs/flight.md): it takes the real wing's area and
-       maximum lift together, which the paper does not give."}
+       maximum lift together, which the paper does not give. hongsim gap --metrics measured/table1_cruise.yaml
+       (docs/validation.md): no library entry within its physical range explains it (verdict unexplained; the
+       best single one, jet_lift 0.72, leaves the cruise 8.5 sigma off and takes the held-out transition to -70 deg)."}
 

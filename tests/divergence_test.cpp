@@ -114,7 +114,7 @@ TEST(Divergence, HealthyRunRaisesNothing) {
 
 TEST(Divergence, TooSmallUserdataIsRejected) {
   test::TempMjcfDir dir("nuserdata");
-  const auto file = dir.replace("test_stand.xml", "<size nuserdata=\"64\"/>", "<size nuserdata=\"8\"/>");
+  const auto file = dir.replace("test_stand.xml", "<size nuserdata=\"512\"/>", "<size nuserdata=\"8\"/>");
   ModelPtr m = load_model(file);
   std::string msg;
   try {

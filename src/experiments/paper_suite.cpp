@@ -285,7 +285,9 @@ PaperResult run_paper_suite(const PaperOptions& o) {
   md << "# hongsim paper: SEA vs CEA, simulation next to the paper\n\n"
      << "Every experiment of the paper's section IV, flown in simulation with the same metric definitions "
         "(median and maximum of absolute errors over the same windows). The simulation is not the aircraft: "
-        "expect the same direction and similar ratios, not the same numbers.\n\n"
+        "expect the same direction and similar ratios, not the same numbers. How close the model is to the "
+        "real hardware, measured where measurements exist (Table I, PULSAR's stand), and what the evidence "
+        "supports: docs/validation.md (`hongsim gap --metrics measured/*.yaml`).\n\n"
      << "| comparison | sim SEA | sim CEA | paper SEA | paper CEA | direction as in the paper |\n"
      << "|---|---|---|---|---|---|\n";
   int matches = 0, counted = 0;
