@@ -30,7 +30,7 @@ namespace {
 std::string warning_of(Simulation& sim, int max_steps = 10) {
   try {
     for (int k = 0; k < max_steps; ++k) sim.step();
-  } catch (const MujocoWarning& w) {
+  } catch (const SimulationFailure& w) {
     return w.what();
   }
   return "";
@@ -85,14 +85,15 @@ TEST(Divergence, AbsurdTorqueStopsTheRunExpectsMujocoWarning) {
 }
 
 TEST(Divergence, NanThrottleStopsTheRunExpectsMujocoWarning) {
-  // A flight-software bug (NaN command) reaches the motor torque and stops the run.
+  // A flight-software bug (NaN command) is stopped before the motor passes it to MuJoCo, and
+  // named as the flight software's.
   Simulation sim(load_model(bundled_model("test_stand.xml")), "divergence stand");
   spin_up(sim, 500);
   sim.set_throttle(0, std::numeric_limits<double>::quiet_NaN());
   const std::string msg = warning_of(sim, 5);
   ASSERT_FALSE(msg.empty()) << "a NaN throttle went unnoticed";
   EXPECT_CONTAINS(msg, "divergence stand");
-  EXPECT_CONTAINS(msg, "Nan, Inf or huge value");
+  EXPECT_CONTAINS(msg, "the flight software's throttle command of rotor 1 is nan");
   expect_recovers_after_reset(sim);
 }
 

@@ -141,6 +141,7 @@ FlightRig::FlightRig(const Scenario& s, std::uint64_t seed) : sim_(scenario_mode
 
   fans_ = scenario_fans(s, t0_);
   sim_.set_wind(&fans_);
+  if (!s.fault_effect.empty()) sim_.inject_fault({s.fault_effect, t0_ + s.fault_at_s});
 
   FlightSoftwareConfig cfg;
   cfg.control = control_params(s);

@@ -10,10 +10,23 @@
 
 namespace hongsim {
 
-// Raised when MuJoCo reports a warning (e.g. "Nan, Inf or huge value in QACC").
-class MujocoWarning : public std::runtime_error {
+// The simulation cannot go on: the run stops with this message and keeps its log.
+class SimulationFailure : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+// Raised when MuJoCo reports a warning (e.g. "Nan, Inf or huge value in QACC").
+class MujocoWarning : public SimulationFailure {
+ public:
+  using SimulationFailure::SimulationFailure;
+};
+
+// Raised when an effect writes a non-finite force, torque or control (sim/simulation.h names
+// the effect, the body or actuator, and the time) before MuJoCo would see it.
+class EffectFault : public SimulationFailure {
+ public:
+  using SimulationFailure::SimulationFailure;
 };
 
 // Installs mju_user_warning / mju_user_error handlers once per process. Warnings are

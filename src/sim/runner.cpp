@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iomanip>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include "fsw/flight_software.h"
 #include "fsw/frames.h"
@@ -124,10 +126,12 @@ RunResult run_scenario(const Scenario& s, const RunOptions& o) {
   long saturated_rows = 0, rows = 0;
   double flown_s = s.duration_s;
   std::string failure;
+  double step_start_ft = rig.flight_time();  // of the step being taken: what a failure names
   try {
     for (long k = 0; k < total_steps; ++k) {
       rig.step();
       const double ft = rig.flight_time();
+      step_start_ft = ft;
       const long flight_step = k + 1 - std::lround(t0 / dt);  // 0 at t0
       const bool log_row = flight_step >= 0 && flight_step % log_every == 0;
       // The scenario's speed stop, checked on log rows so the log ends on the row that reached it.
@@ -185,8 +189,12 @@ RunResult run_scenario(const Scenario& s, const RunOptions& o) {
         break;
       }
     }
-  } catch (const MujocoWarning& e) {
-    failure = e.what();
+  } catch (const SimulationFailure& e) {
+    // The message names the simulation time; the log's time is flight time (MuJoCo may have
+    // reset mjData's by now).
+    std::ostringstream os;
+    os << e.what() << " (flight time " << std::fixed << std::setprecision(3) << step_start_ft << " s)";
+    failure = os.str();
   }
   log.close();
   if (!failure.empty()) {

@@ -106,6 +106,14 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
   s.stop_at_speed_m_s = r.number("stop_at_speed", 0, 0, 100);
   s.log_rate_hz = r.number("log_rate_hz", 200, 1, 1000);
   s.seed = static_cast<std::uint64_t>(r.number("seed", 1, 0, 1e15));
+  if (r.has("fault")) {
+    MapReader fr(r.get("fault"), f, "fault");
+    s.fault_effect = fr.text("effect", "", {"blade_element", "quasi_steady_rotor", "motor_esc", "servo", "wing_aero", "body_aero",
+                                            "ground_pitch_disturbance"});
+    if (s.fault_effect.empty()) fr.fail(r.get("fault"), "key 'fault.effect' is missing (the effect that fails)");
+    s.fault_at_s = fr.number("at", 0, 0, 3600);
+    fr.finish();
+  }
 
   if (r.has("start")) {
     MapReader st(r.get("start"), f, "start");

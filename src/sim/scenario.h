@@ -87,6 +87,11 @@ struct Scenario {
   double stop_at_speed_m_s = 0;
   double log_rate_hz = 200;
   std::uint64_t seed = 1;
+  // A fault injected for reliability tests (issue 16 §4, `fault: {effect: wing_aero, at: 1.0}`):
+  // from `fault_at_s` of flight time on, the named effect writes a NaN force; the run must stop
+  // with a message naming it and the time, and keep its log. Empty: none.
+  std::string fault_effect;
+  double fault_at_s = 0;
   TrajectorySpec trajectory;
   std::vector<FanSpec> fans;
   std::vector<MetricSpec> metrics;

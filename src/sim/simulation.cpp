@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "physics/blade_element_rotor.h"
 #include "physics/blade_flap.h"
@@ -74,6 +78,8 @@ Simulation::Simulation(ModelPtr model, std::string name)
   if (mass_changed) mj_setConst(model_.get(), data_.get());
   saved_xfrc_.assign(6 * m->nbody, 0.0);
   saved_qfrc_.assign(m->nv, 0.0);
+  pre_effects_qfrc_.assign(m->nv, 0.0);
+  pre_effects_ctrl_.assign(m->nu, 0.0);
   saved_damping_.assign(m->dof_damping, m->dof_damping + m->nv);
   for (int i = 0; i < m->nv; ++i)
     if (m->dof_damping[i] > 0)
@@ -104,11 +110,82 @@ void Simulation::step1() {
   m->opt.disableflags = flags;
 }
 
+namespace {
+
+bool all_finite(const double* v, int n) {
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
+
+// Where in the applied inputs the first non-finite value is ("" if none).
+std::string non_finite_input(const mjModel* m, const mjData* d) {
+  auto named = [&](mjtObj type, int id) {
+    const char* n = mj_id2name(m, type, id);
+    return std::string(n ? n : "#" + std::to_string(id));
+  };
+  for (int i = 0; i < 6 * m->nbody; ++i)
+    if (!std::isfinite(d->xfrc_applied[i])) return "a " + std::string(i % 6 < 3 ? "force" : "torque") + " on body '" + named(mjOBJ_BODY, i / 6) + "'";
+  for (int i = 0; i < m->nv; ++i)
+    if (!std::isfinite(d->qfrc_applied[i])) return "a generalized force on dof " + std::to_string(i);
+  for (int i = 0; i < m->nu; ++i)
+    if (!std::isfinite(d->ctrl[i])) return "the control of actuator '" + named(mjOBJ_ACTUATOR, i) + "'";
+  return "";
+}
+
+}  // namespace
+
+void Simulation::step_effect(const Effect& e, mjData* d) const {
+  e.step(model_.get(), d, ctx_);
+  if (fault_ && e.name() == fault_->effect && d->time >= fault_->from_s && model_->nbody > 1)
+    d->xfrc_applied[6] = std::numeric_limits<double>::quiet_NaN();
+}
+
 void Simulation::apply_effects() {
   mjData* d = data_.get();
-  mju_zero(d->xfrc_applied, 6 * model_->nbody);
+  const mjModel* m = model_.get();
+  mju_zero(d->xfrc_applied, 6 * m->nbody);
   if (!effects_on_) return;
-  for (const auto& e : effects_) e->step(model_.get(), d, ctx_);
+  // What the effects start from, kept so a failure can run them again one by one.
+  std::copy(d->qfrc_applied, d->qfrc_applied + m->nv, pre_effects_qfrc_.begin());
+  std::copy(d->ctrl, d->ctrl + m->nu, pre_effects_ctrl_.begin());
+  for (const auto& e : effects_) step_effect(*e, d);
+  // One pass over what MuJoCo will read; only a failure pays for finding its source.
+  if (!all_finite(d->xfrc_applied, 6 * m->nbody) || !all_finite(d->qfrc_applied, m->nv) || !all_finite(d->ctrl, m->nu))
+    throw_effect_fault();
+}
+
+void Simulation::throw_effect_fault() {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  // A non-finite state makes every effect's output non-finite: MuJoCo's QPOS/QVEL check in
+  // step2 names it better than any effect could.
+  if (!all_finite(d->qpos, m->nq) || !all_finite(d->qvel, m->nv)) return;
+  std::ostringstream where;
+  where << name_ << ": at t=" << d->time << " s ";
+  for (int i = 0; i < n_rotors_; ++i)
+    if (!std::isfinite(throttle(i)))
+      throw EffectFault(where.str() + "the flight software's throttle command of rotor " + std::to_string(i + 1) + " is " +
+                        std::to_string(throttle(i)));
+  for (int i = 0; i < n_elevons_; ++i)
+    if (!std::isfinite(servo_command(i)))
+      throw EffectFault(where.str() + "the flight software's servo command of elevon " + std::to_string(i + 1) + " is " +
+                        std::to_string(servo_command(i)));
+  // Run the effects again one by one (this step is lost anyway) to find the first that wrote it.
+  mju_zero(d->xfrc_applied, 6 * m->nbody);
+  std::copy(pre_effects_qfrc_.begin(), pre_effects_qfrc_.end(), d->qfrc_applied);
+  std::copy(pre_effects_ctrl_.begin(), pre_effects_ctrl_.end(), d->ctrl);
+  const std::string before = non_finite_input(m, d);
+  if (before.empty()) {
+    for (const auto& e : effects_) {
+      step_effect(*e, d);
+      const std::string what = non_finite_input(m, d);
+      if (!what.empty())
+        throw EffectFault(where.str() + "effect '" + std::string(e->name()) + "' wrote a non-finite value into " + what);
+    }
+  }
+  throw EffectFault(where.str() + "a non-finite applied input" + (before.empty() ? std::string() : " (" + before + ")") +
+                    " that no effect wrote: set outside the effects");
 }
 
 void Simulation::set_wind(const WindField* wind) {

@@ -7,6 +7,7 @@
 // Actuator inputs (ESC throttles, servo PWM commands) are written by the host into
 // d->userdata slots, so mj_copyData captures the complete state.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,18 @@ class Simulation {
   void step1();
   void apply_effects();
   void step2();  // throws MujocoWarning if MuJoCo warned (e.g. diverged)
+  // apply_effects throws EffectFault when an effect leaves a non-finite body wrench,
+  // generalized force or control, naming the effect, what it wrote and the time; a non-finite
+  // command of the flight software is named as such. A non-finite state is left to MuJoCo's
+  // own check in step2 (the effects only pass it on).
+
+  // A fault injected into one effect, for reliability tests (issue 16 §4): from `from_s` of
+  // simulated time on, the effect's step leaves a NaN in the first body's applied force.
+  struct InjectedFault {
+    std::string effect;
+    double from_s = 0;
+  };
+  void inject_fault(InjectedFault fault) { fault_ = std::move(fault); }
 
   // Bare mj_step mode for the benchmark: all effects off, xfrc_applied left at zero.
   void set_effects_on(bool on) { effects_on_ = on; }
@@ -109,9 +122,13 @@ class Simulation {
   double acc_sensor_rate_hz_ = 0;
   WrenchFold fold_{model_.get()};
   std::vector<double> saved_xfrc_, saved_qfrc_, saved_damping_;  // step2's scratch, sized once
+  std::vector<double> pre_effects_qfrc_, pre_effects_ctrl_;      // apply_effects' scratch, sized once
   double damping_ratio_ = 0;
   bool explicit_damping_ = false;
   bool acc_sensors_due() const;
+  void step_effect(const Effect& e, mjData* d) const;
+  [[noreturn]] void throw_effect_fault();
+  std::optional<InjectedFault> fault_;
 };
 
 }  // namespace hongsim
