@@ -8,6 +8,7 @@
 #include "bench/paper_bench.h"
 #include "bench/sweep_bench.h"
 #include "cli/commands.h"
+#include "io/atomic_file.h"
 #include "io/json_file.h"
 #include "render/render_bench.h"
 
@@ -45,6 +46,7 @@ void add_bench_command(CLI::App& app) {
   cmd->add_flag("--no-sweep", args->no_sweep, "skip the sweep's throughput with 1 and 2 workers (12 hover flights)");
   cmd->add_flag("--no-gap", args->no_gap, "skip the gap workflow's replay cost (ident_hover_sea, 5 s of flight)");
   cmd->callback([args] {
+    io::require_writable_directory(args->out);
     BenchOptions o = args->o;
     o.models.clear();
     std::stringstream list(args->models);

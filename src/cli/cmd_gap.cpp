@@ -2,6 +2,7 @@
 #include <stdexcept>
 
 #include "cli/commands.h"
+#include "io/atomic_file.h"
 #include "gap/gap_workflow.h"
 
 namespace hongsim::cli {
@@ -51,6 +52,7 @@ void add_gap_command(CLI::App& app) {
   cmd->add_flag("--quiet", a->quiet, "no progress output");
   cmd->add_flag("--no-plots", a->no_plots, "skip the PNG plots");
   cmd->callback([a] {
+    io::require_writable_directory(a->out);
     gap::GapOptions o;
     o.measured = a->measured;
     o.metrics = a->metrics;

@@ -1,6 +1,7 @@
 #include <cstdio>
 
 #include "cli/commands.h"
+#include "io/atomic_file.h"
 #include "gap/gap_eval.h"
 
 namespace hongsim::cli {
@@ -33,6 +34,7 @@ void add_gap_eval_command(CLI::App& app) {
   cmd->add_option("--case", a->cases, "only this case of the plan, by id (repeatable; a sweep's job)");
   cmd->add_flag("--list-cases", a->list_cases, "print the plan's case ids, one per line, and stop");
   cmd->callback([a] {
+    io::require_writable_directory(a->out);
     gap::GapEvalOptions o;
     o.out_dir = a->out;
     o.entries = a->entries;

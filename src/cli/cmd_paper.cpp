@@ -1,6 +1,7 @@
 #include <cstdio>
 
 #include "cli/commands.h"
+#include "io/atomic_file.h"
 #include "experiments/paper_suite.h"
 #include "experiments/rotor_fidelity.h"
 #include "io/json_file.h"
@@ -38,6 +39,7 @@ void add_paper_command(CLI::App& app) {
                   "with --rotor quasi_steady: a blade-resolved `hongsim paper` output to compare with (OUT/fidelity.md)")
       ->check(CLI::ExistingDirectory);
   cmd->callback([a] {
+    io::require_writable_directory(a->out);
     if (!a->against.empty() && a->rotor != "quasi_steady")
       throw CLI::ValidationError("--against", "compares a quasi_steady run with a blade-resolved one: needs --rotor quasi_steady");
     // One suite at one rotor model into `out`, videos into `video_dir`.

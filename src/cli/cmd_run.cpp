@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "cli/commands.h"
+#include "io/atomic_file.h"
 #include "render/scenario_video.h"
 #include "sim/runner.h"
 #include "sim/scenario.h"
@@ -26,6 +27,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--no-plots", a->no_plots, "skip the PNG plots");
   add_video_options(*cmd, a->video);
   cmd->callback([a] {
+    io::require_writable_directory(a->out);
     const Scenario s = load_scenario(a->scenario, a->sets);
     RunOptions o;
     o.out_dir = a->out;

@@ -1,6 +1,7 @@
 #include <cstdio>
 
 #include "cli/commands.h"
+#include "io/atomic_file.h"
 #include "stand/design_map.h"
 #include "stand/stand_report.h"
 #include "stand/stand_sweep.h"
@@ -29,6 +30,7 @@ void add_stand_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "worker threads")->check(CLI::Range(1, 64))->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "no progress output");
   cmd->callback([args] {
+    io::require_writable_directory(args->out);
     if (args->sensitivity) {
       DesignMapOptions d;
       d.model = args->model;

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "cli/commands.h"
+#include "io/atomic_file.h"
 #include "sweep/sweep_runner.h"
 #include "sweep/sweep_spec.h"
 
@@ -30,6 +31,7 @@ void add_sweep_command(CLI::App& app) {
       ->check(CLI::Range(0, 100000000));
   cmd->add_flag("--quiet", args->quiet, "no progress output");
   cmd->callback([args] {
+    io::require_writable_directory(args->out);
     const sweep::SweepSpec spec = sweep::load_sweep_spec(args->spec);
     sweep::SweepOptions o;
     o.out = args->out;

@@ -1,6 +1,7 @@
 #include <cstdio>
 
 #include "cli/commands.h"
+#include "io/atomic_file.h"
 #include "gap/stand_protocol.h"
 #include "gap/synth.h"
 
@@ -31,6 +32,7 @@ void add_synth_command(CLI::App& app) {
   cmd->add_option("--set", a->sets, "override a scenario (or protocol) key: KEY=VALUE (repeatable)");
   cmd->add_flag("--quiet", a->quiet, "no progress output");
   cmd->callback([a, seed] {
+    io::require_writable_directory(a->out);
     if (a->seed < 0) throw std::runtime_error("synth: --seed must be >= 0");
     if (!a->stand.empty()) {
       gap::StandSynthOptions o;

@@ -38,6 +38,23 @@ void rename_into_place(const std::filesystem::path& temp, const std::filesystem:
 
 }  // namespace
 
+void require_writable_directory(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("output directory " + dir.string() + ": cannot create it: " + ec.message());
+  if (!std::filesystem::is_directory(dir)) throw std::runtime_error("output directory " + dir.string() + ": not a directory");
+  // A probe written and synced: a full filesystem fails here, not hours into a campaign.
+  const std::filesystem::path probe = dir / (".hongsim_write_probe." + std::to_string(::getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw std::runtime_error("output directory " + dir.string() + ": cannot write to it: " + std::strerror(errno));
+  const char byte = 0;
+  const bool ok = ::write(fd, &byte, 1) == 1 && ::fsync(fd) == 0;
+  const int err = errno;
+  ::close(fd);
+  std::filesystem::remove(probe, ec);
+  if (!ok) throw std::runtime_error("output directory " + dir.string() + ": cannot write to it: " + std::strerror(err));
+}
+
 std::filesystem::path temp_path_for(const std::filesystem::path& target) {
   std::filesystem::path temp = target;
   temp += ".tmp." + std::to_string(::getpid());

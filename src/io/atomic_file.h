@@ -16,6 +16,12 @@ std::filesystem::path temp_path_for(const std::filesystem::path& target);
 // fsyncs `temp` and renames it over `target`; removes `temp` if that fails.
 void commit_temp_file(const std::filesystem::path& temp, const std::filesystem::path& target);
 
+// An output directory a command is about to fill: created if missing, and proven writable by
+// creating and removing a probe file, so that a bad --out (a path under a file, a read-only or
+// full filesystem) is one clear error before any simulation runs. Throws std::runtime_error
+// naming the directory and the reason.
+void require_writable_directory(const std::filesystem::path& dir);
+
 // Writes `contents` to `path` atomically, creating parent directories. Throws
 // std::runtime_error naming the path if it cannot be written; an existing file at `path`
 // is then left untouched.
