@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <string>
 
 #include "physics/blade_element_rotor.h"
@@ -13,6 +14,9 @@
 #include "sim/simulation.h"
 #include "stand/stand_rig.h"
 #include "stand/stand_sweep.h"
+#include "experiments/paper_suite.h"
+#include "gap/metrics_gap.h"
+#include "support/scratch_dir.h"
 
 namespace hongsim {
 namespace {
@@ -141,6 +145,53 @@ TEST(Determinism, StandSweepDoesNotDependOnTheThreadCount) {
   for (std::size_t i = 0; i < one.modes.size(); ++i)
     for (std::size_t k = 0; k < one.modes[i].modes.size(); ++k)
       EXPECT_TRUE(same_bits(&one.modes[i].modes[k].lambda_im, &two.modes[i].modes[k].lambda_im, 1));
+}
+
+// The paper suite's runs on one thread against two: every log bit for bit.
+TEST(Determinism, PaperSuiteDoesNotDependOnTheThreadCount) {
+  testing_support::ScratchDir dir("paper_threads");
+  const std::string scenarios = (std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios").string();
+  const auto index = dir.path / "paper.yaml";
+  std::ofstream(index) << "comparisons:\n  - {id: hover.pos_err_max_m, metric: pos_err_max_m, sea: " << scenarios
+                       << "/hover_sea.yaml, cea: " << scenarios << "/hover_cea.yaml, paper_sea: 0.02, paper_cea: 0.03, better: sea_lower}\n"
+                       << "  - {id: wind.x_err_max_cm, metric: x_err_max_cm, sea: " << scenarios << "/wind_hover_sea.yaml, cea: "
+                       << scenarios << "/wind_hover_cea.yaml, paper_sea: 6.6, paper_cea: 7.92, better: sea_lower}\n";
+  PaperOptions o;
+  o.index = index;
+  o.overrides = {"duration=5"};
+  o.quiet = true;
+  std::vector<std::string> logs[2];
+  for (int threads : {1, 2}) {
+    o.threads = threads;
+    o.out_dir = dir.path / ("t" + std::to_string(threads));
+    for (const RunResult& r : run_paper_suite(o).runs) logs[threads - 1].push_back(testing_support::slurp(r.log_csv));
+  }
+  ASSERT_EQ(logs[0].size(), 4u);
+  for (std::size_t i = 0; i < logs[0].size(); ++i) EXPECT_TRUE(logs[0][i] == logs[1][i]) << "run " << i;
+}
+
+// `gap --metrics` with one replay thread against two: the same verdict, values and report.
+TEST(Determinism, MetricsGapDoesNotDependOnTheThreadCount) {
+  testing_support::ScratchDir dir("metrics_gap_threads");
+  const auto metrics = dir.path / "m.yaml";
+  std::ofstream(metrics) << "stand: {revolutions: 6}\nmetrics:\n"
+                            "  - {id: g, value: 70, sigma: 2, source: test, stand: gamma0_deg, at: {thrust_n: 9}}\n"
+                            "  - {id: k, value: 4, sigma: 0.2, source: test, stand: k_a_n_m, at: {thrust_n: 9}}\n";
+  gap::GapOptions o;
+  o.metrics = metrics;
+  o.entries = {"hinge_friction", "encoder_offset"};
+  o.max_iterations = 3;
+  o.quiet = true;
+  o.plots = false;
+  nlohmann::json out[2];
+  for (int threads : {1, 2}) {
+    o.threads = threads;
+    o.out_dir = dir.path / ("t" + std::to_string(threads));
+    out[threads - 1] = gap::run_metrics_gap(o).json;
+    out[threads - 1].erase("wall_s");
+    out[threads - 1].erase("metrics_file");
+  }
+  EXPECT_EQ(out[0].dump(), out[1].dump());
 }
 
 }  // namespace

@@ -207,6 +207,12 @@ TEST(Sweep, KilledSweepLeavesCompleteJobsOnlyAndResumes) {
   EXPECT_EQ(resumed.failed, 0);
   for (const auto& e : std::filesystem::directory_iterator(jobs))
     EXPECT_EQ(e.path().extension(), "") << e.path().filename();
+  // The resumed sweep's results are the uninterrupted sweep's, bit for bit (issue 16 §5).
+  SweepOptions clean = o;
+  clean.out = dir.path / "clean";
+  ASSERT_EQ(run_sweep_local(load_sweep_spec(f), clean).failed, 0);
+  for (const auto& e : std::filesystem::directory_iterator(jobs))
+    EXPECT_EQ(slurp(e.path() / "log.csv"), slurp(clean.out / "jobs" / e.path().filename() / "log.csv")) << e.path().filename();
 }
 
 }  // namespace
