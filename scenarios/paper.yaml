@@ -81,8 +81,8 @@ comparisons:
        transition was flown and are kept. The pod and gear aerodynamics (body_aero, session 6) add +0.04 N m
        nose-up at 9.6 m/s but also 0.4 N of drag: 9.6 m/s comes 20 ms later, 2.36 instead of 2.34 deg.
        Held out in hongsim gap --metrics measured/table1_cruise.yaml (docs/validation.md): unexplained with the
-       cruise current; the measured drive-chain delay of PULSAR's rotor (4.45 ms, case A there) with the paper's
-       constant gamma0 would take it to -74.5 deg."}
+       cruise current; the measured drive-chain delay of PULSAR's rotor (4.8 ms, case A there) with the paper's
+       constant gamma0 would take it to -73.2 deg."}
   - {id: transition.speed_max_m_s, metric: speed_max_m_s, sea: transition_sea.yaml, paper_sea: 9.6, sea_min: 9.0,
      why: "The flight ends at the paper's final speed (stop_at_speed 9.6): reached."}
   - {id: transition.roll_err_max_deg, metric: roll_err_max_deg, sea: transition_sea.yaml, paper_sea: 5.3}

@@ -15,11 +15,11 @@
 #include "gap/effect_library.h"
 #include "gap/fit.h"
 #include "gap/metric_model.h"
+#include "gap/metrics_report.h"
 #include "gap/replay.h"
 #include "gap/statistics.h"
 #include "io/atomic_file.h"
 #include "io/json_file.h"
-#include "io/plot.h"
 #include "sim/progress.h"
 #include "stand/parallel_jobs.h"
 
@@ -83,13 +83,6 @@ std::string fmt(double v, int precision = 4) {
   return os.str();
 }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
 }  // namespace
 
 GapResult run_metrics_gap(const GapOptions& o) {
@@ -143,7 +136,6 @@ GapResult run_metrics_gap(const GapOptions& o) {
   double chi2_cur = chi2_0;
   FitResult last_fit;
   nlohmann::json steps = nlohmann::json::array();
-  std::vector<Candidate> first_step;  // for the scan plot
   for (int step = 0; gap_found && step < kMaxSteps; ++step) {
     // Scan every entry not named yet, on top of the named ones.
     std::vector<Candidate> cands;
@@ -299,6 +291,7 @@ GapResult run_metrics_gap(const GapOptions& o) {
       const Candidate& c = cands[ci];
       nlohmann::json j{{"entry", lib.entries[c.entry].name}, {"chi2_scan", c.chi2_scan}, {"scan", c.scan}, {"fitted", c.fitted},
                        {"weight", weight(c)}};
+      if (c.comps.size() == 1) j["range"] = {comps[c.comps[0]].lo, comps[c.comps[0]].hi};
       if (c.fitted) {
         j["chi2"] = c.chi2_fit;
         j["drop"] = chi2_cur - c.chi2_fit;
@@ -314,7 +307,6 @@ GapResult run_metrics_gap(const GapOptions& o) {
       table.push_back(j);
     }
     nlohmann::json step_json{{"chi2_before", chi2_cur}, {"candidates", table}, {"too_many_parameters", too_many_parameters}};
-    if (step == 0) first_step = cands;
     const bool significant = best >= 0 && cands[best].fitted &&
                              chi2_p(std::max(0.0, chi2_cur - cands[best].chi2_fit), static_cast<double>(cands[best].comps.size())) < alpha;
     step_json["named"] = significant ? nlohmann::json(lib.entries[cands[best].entry].name) : nlohmann::json();
@@ -367,8 +359,6 @@ GapResult run_metrics_gap(const GapOptions& o) {
   // Outputs: gap.json, metrics.csv, overlay.yaml, report.md, metrics.png, scan.png.
   nlohmann::json metrics_json = nlohmann::json::array();
   const double bonferroni = alpha / M;
-  std::ostringstream csv;
-  csv << "id,holdout,unit,measured,sigma,simulated_before,z_before,simulated_after,z_after,computed_as,source\n";
   // An absolute angle is shown on the measured value's side of the wrap (192.6, not -167.4 deg).
   auto shown = [&](int i, double sim) { return metrics[i].value - mm.residual(i, sim); };
   for (int i = 0; i < M; ++i) {
@@ -378,11 +368,7 @@ GapResult run_metrics_gap(const GapOptions& o) {
                             {"source", m.source}, {"computed_as", m.query.label()},
                             {"before", {{"simulated", shown(i, nominal.sim[i])}, {"z", z0}, {"disagrees", two_sided_p(z0) < bonferroni}}},
                             {"after", {{"simulated", shown(i, after.sim[i])}, {"z", z1}, {"disagrees", two_sided_p(z1) < bonferroni}}}});
-    csv << csv_field(m.id) << "," << (m.holdout ? 1 : 0) << "," << csv_field(m.unit) << "," << std::setprecision(9) << m.value << ","
-        << m.sigma << "," << shown(i, nominal.sim[i]) << "," << z0 << "," << shown(i, after.sim[i]) << "," << z1 << "," << csv_field(m.query.label()) << ","
-        << csv_field(m.source) << "\n";
   }
-  io::write_file_atomically(o.out_dir / "metrics.csv", csv.str());
   nlohmann::json named_json = nlohmann::json::array();
   for (const NamedEffect& ne : result.named) {
     nlohmann::json comps_json = nlohmann::json::array();
@@ -418,99 +404,7 @@ GapResult run_metrics_gap(const GapOptions& o) {
     write_overlay_file(o.out_dir / "overlay.yaml", fitted_overlay, comment);
   }
 
-  // report.md: the verdict first, then the metrics side by side, then the candidates.
-  std::ostringstream md;
-  md << "# hongsim gap --metrics: " << mm.metrics().name << "\n\n";
-  md << "**Verdict: " << result.verdict << "**";
-  for (const NamedEffect& ne : result.named) {
-    md << " — " << ne.name << ":";
-    for (std::size_t k = 0; k < ne.keys.size(); ++k) md << " " << ne.keys[k] << " = " << fmt(ne.values[k]) << " ± " << fmt(ne.sigma[k], 2);
-    md << " (Akaike weight " << fmt(ne.confidence, 2) << ")";
-  }
-  md << "\n\n";
-  md << "Fit metrics: chi-square " << fmt(chi2_0) << " on " << n_train << " (p = " << fmt(p_0, 3) << ")";
-  if (!use.empty()) md << " -> " << fmt(chi2_cur) << " on " << dof_after << " (p = " << fmt(p_after, 3) << ")";
-  md << ". Held out: ";
-  if (n_holdout)
-    md << n_holdout << " metric(s), chi-square " << fmt(chi2_h0) << " -> " << fmt(chi2_h1) << ", excess shrink " << fmt(100 * shrink, 3)
-       << " %" << (holdout_agrees ? ", agreeing after" : ", still disagreeing after") << ".\n\n";
-  else
-    md << "none (no shrink can be shown).\n\n";
-  md << "| metric | held out | measured | simulated before | z | simulated after | z | computed as | source |\n|---|---|---|---|---|---|---|---|---|\n";
-  for (int i = 0; i < M; ++i) {
-    const auto& mj = metrics_json[i];
-    md << "| " << metrics[i].id << " | " << (metrics[i].holdout ? "yes" : "") << " | " << fmt(metrics[i].value) << " ± "
-       << fmt(metrics[i].sigma, 2) << " " << metrics[i].unit << " | " << fmt(shown(i, nominal.sim[i])) << " | " << fmt(mj["before"]["z"].get<double>(), 3)
-       << " | " << fmt(shown(i, after.sim[i])) << " | " << fmt(mj["after"]["z"].get<double>(), 3) << " | " << metrics[i].query.label() << " | "
-       << metrics[i].source << " |\n";
-  }
-  for (std::size_t s = 0; s < steps.size(); ++s) {
-    md << "\n## Step " << s + 1 << ": chi-square " << fmt(steps[s]["chi2_before"].get<double>()) << " before; named: "
-       << (steps[s]["named"].is_null() ? std::string("nothing significant") : steps[s]["named"].get<std::string>()) << "\n\n";
-    md << "| entry | scan best chi2 | fitted chi2 | drop | p | values | Akaike weight |\n|---|---|---|---|---|---|---|\n";
-    for (const auto& c : steps[s]["candidates"]) {
-      std::string values;
-      if (c.contains("values"))
-        for (std::size_t k = 0; k < c["values"].size(); ++k)
-          values += (k ? ", " : "") + fmt(c["values"][k].get<double>()) + " ± " + fmt(c["sigma"][k].get<double>(), 2);
-      md << "| " << c["entry"].get<std::string>() << " | " << fmt(c["chi2_scan"].is_number() ? c["chi2_scan"].get<double>() : NAN) << " | "
-         << (c.contains("chi2") ? fmt(c["chi2"].get<double>()) : "-") << " | " << (c.contains("drop") ? fmt(c["drop"].get<double>()) : "-")
-         << " | " << (c.contains("p") ? fmt(c["p"].get<double>(), 3) : "-") << " | " << values << " | " << fmt(c["weight"].get<double>(), 2)
-         << " |\n";
-    }
-    if (!steps[s]["too_many_parameters"].empty()) {
-      md << "\nNot tried (more parameters than the fit metrics leave degrees of freedom for):";
-      for (const auto& n : steps[s]["too_many_parameters"]) md << " " << n.get<std::string>();
-      md << "\n";
-    }
-  }
-  if (!not_applicable.empty()) {
-    md << "\nNot acting on these metrics' models:";
-    for (const auto& n : not_applicable) md << " " << n;
-    md << "\n";
-  }
-  md << "\n" << evaluate.count() << " evaluations, " << fmt(result.wall_s, 3) << " s.\n";
-  io::write_file_atomically(o.out_dir / "report.md", md.str());
-
-  if (o.plots) {
-    io::PlotSpec p;
-    p.title = mm.metrics().name + ": measured - simulated, in sigmas";
-    p.xlabel = "metric (file order; held-out ones marked)";
-    p.ylabel = "z";
-    io::Series before{"nominal model", {}, {}, "points"}, fitted{"with the named effects", {}, {}, "points"}, held{"held out", {}, {}, "points"};
-    for (int i = 0; i < M; ++i) {
-      before.x.push_back(i + 1);
-      before.y.push_back(metrics_json[i]["before"]["z"].get<double>());
-      fitted.x.push_back(i + 1.15);
-      fitted.y.push_back(metrics_json[i]["after"]["z"].get<double>());
-      if (metrics[i].holdout) {
-        held.x.push_back(i + 1);
-        held.y.push_back(0);
-      }
-    }
-    p.series = {before, fitted};
-    if (!held.x.empty()) p.series.push_back(held);
-    p.series.push_back({"+-2 sigma", {0.5, M + 0.5, NAN, 0.5, M + 0.5}, {2, 2, NAN, -2, -2}, "lines"});
-    p.xrange = std::make_pair(0.5, M + 0.5);
-    io::plot_png(o.out_dir / "metrics.png", p);
-    io::PlotSpec scan;
-    scan.title = "step 1: fit metrics' chi-square across each entry's physical range";
-    scan.xlabel = "position in the entry's range (0 = low end, 1 = high end)";
-    scan.ylabel = "chi-square";
-    scan.logy = true;
-    for (const Candidate& c : first_step) {
-      if (c.comps.size() != 1) continue;
-      const Component& k = comps[c.comps[0]];
-      io::Series s{lib.entries[c.entry].name, {}, {}, "linespoints"};
-      for (const auto& pt : c.scan)
-        if (pt["chi2"].is_number()) {
-          s.x.push_back((pt["value"].get<double>() - k.lo) / (k.hi - k.lo));
-          s.y.push_back(std::max(pt["chi2"].get<double>(), 1e-3));
-        }
-      if (!s.x.empty()) scan.series.push_back(s);
-    }
-    if (!scan.series.empty()) io::plot_png(o.out_dir / "scan.png", scan);
-  }
+  write_metrics_report(o.out_dir, result.json, o.plots);
   std::error_code ec;
   std::filesystem::remove_all(o.out_dir / "runs", ec);
   return result;

@@ -1,5 +1,5 @@
 # hongsim gap --metrics pulsar_lag_angle.yaml: verdict named
-# motor_esc.latency_s = 0.00445 +- 0.00084
+# motor_esc.latency_s = 0.004765 +- 0.00086
 effects:
   motor_esc:
-    latency_s: 0.0044496605121918872
+    latency_s: 0.0047647114377067645
