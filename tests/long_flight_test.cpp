@@ -1,6 +1,7 @@
 // Long flights and memory (issue 16 §3), label long (a "Long" test name): a 1-hour SEA hover
 // in the fans' gusts, blade-resolved, and a 200-job sweep. Memory stays flat: the peak resident
-// set grows by less than 1 MB after the first minute of flight (the first 20 jobs). No warning:
+// set grows by less than 1 MB from the first minute of flight to its last row (from the 20th
+// job to the last). No warning:
 // a MuJoCo warning would stop the run. The results repeat bit for bit when run again.
 // Measured from outside, as a user would: the process's VmRSS sampled from /proc.
 #include <gtest/gtest.h>
@@ -64,11 +65,12 @@ Watched run_watched(const std::vector<std::string>& args, Progress progress) {
   return w;
 }
 
-// Peak resident set after `progress` first reaches `baseline_at`, minus the resident set then.
-long growth_kb(const std::vector<Sample>& samples, std::uintmax_t baseline_at, long* baseline_kb) {
+// Peak resident set while `progress` lies in [baseline_at, end_at), minus the resident set when
+// it first reached baseline_at.
+long growth_kb(const std::vector<Sample>& samples, std::uintmax_t baseline_at, std::uintmax_t end_at, long* baseline_kb) {
   long base = -1, peak = -1;
   for (const Sample& s : samples) {
-    if (s.progress < baseline_at) continue;
+    if (s.progress < baseline_at || s.progress >= end_at) continue;
     if (base < 0) base = s.rss_kb;
     peak = std::max(peak, s.rss_kb);
   }
@@ -95,7 +97,9 @@ TEST(LongFlight, OneHourHoverInGustsKeepsMemoryFlatAndRepeats) {
     const auto rows = static_cast<std::uintmax_t>(std::count(log.begin(), log.end(), '\n') - 1);
     ASSERT_GE(rows, 72000u);
     long base = 0;
-    const long growth = growth_kb(w.samples, log.size() * 1200 / rows, &base);
+    // Until the last row: then the run reads its 75 MB log back for the metrics (the one
+    // allocation of the run that grows with the flight, once, after it).
+    const long growth = growth_kb(w.samples, log.size() * 1200 / rows, log.size(), &base);
     std::printf("[long flight] pass %d: %.0f s wall for 3600 s, RSS %ld kB after the first minute, peak growth after it %ld kB, "
                 "%zu samples\n", pass + 1, w.samples.empty() ? 0.0 : w.samples.back().wall_s, base, growth, w.samples.size());
     ASSERT_GE(growth, 0) << "no sample after the first minute";
@@ -111,7 +115,7 @@ TEST(LongSweep, TwoHundredJobsKeepTheDriversMemoryFlatAndRepeat) {
   for (int s = 1; s <= 200; ++s) seeds << (s > 1 ? ", " : "") << s;
   const auto spec = dir.path / "long.yaml";
   std::ofstream(spec) << "name: long\ncommand: run\nbase: " << source("scenarios/hover_sea.yaml")
-                      << "\nset: [duration=0.3]\nseeds: [" << seeds.str() << "]\n";
+                      << "\nset: [duration=0.3]\nseeds: [" << seeds.str() << "]\naxes:\n  - {key: effects.mass_error.delta_kg, values: [0]}\n";
   std::vector<std::string> tables;
   for (int pass = 0; pass < 2; ++pass) {
     const auto out = dir.path / ("sweep" + std::to_string(pass));
@@ -125,7 +129,7 @@ TEST(LongSweep, TwoHundredJobsKeepTheDriversMemoryFlatAndRepeat) {
     });
     ASSERT_EQ(w.exit_code, 0);
     long base = 0;
-    const long growth = growth_kb(w.samples, 20, &base);
+    const long growth = growth_kb(w.samples, 20, 200, &base);
     std::printf("[long sweep] pass %d: 200 jobs in %.0f s, driver RSS %ld kB after 20 jobs, peak growth after it %ld kB\n", pass + 1,
                 w.samples.empty() ? 0.0 : w.samples.back().wall_s, base, growth);
     ASSERT_GE(growth, 0);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "physics/rotor_geometry.h"
+#include "sim/blade_flap_model.h"
 #include "sim/model.h"
 #include "sim/params.h"
 #include "sim/simulation.h"
@@ -81,6 +82,26 @@ TEST(RotorModes, MechanicsAloneIsAnEquilibriumWithTwoLightlyDampedLagModes) {
   EXPECT_LT(c->damping_ratio, 0.01);
   EXPECT_GT(d->damping_ratio, 0);
   EXPECT_LT(d->damping_ratio, 0.01);
+}
+
+// With flap-compliant blades the differential lag mode moves the hub a little, through the
+// flap; it is still the differential one (the blades swing against each other), and the
+// collective stays where the rigid rotor has it (until session 13 both were "lag_collective").
+TEST(RotorModes, FlapCompliantBladesKeepOneCollectiveAndOneDifferentialLagMode) {
+  RotorModesOptions o;
+  o.aerodynamics = o.motor = o.hinge_friction = false;
+  const RotorModes flap = rotor_modes(load_blade_flap_model(bundled_model("test_stand.xml")), 0, kSpeed, o);
+  const RotorModes rigid = mechanics_modes();
+  int collective = 0, differential = 0;
+  for (const RotorMode& m : flap.modes) {
+    collective += m.name == "lag_collective";
+    differential += m.name == "lag_differential";
+  }
+  EXPECT_EQ(collective, 1);
+  EXPECT_EQ(differential, 1);
+  ASSERT_TRUE(find_mode(flap, "lag_collective") && find_mode(rigid, "lag_collective"));
+  EXPECT_NEAR(find_mode(flap, "lag_collective")->per_rev, find_mode(rigid, "lag_collective")->per_rev, 0.05);
+  EXPECT_NEAR(find_mode(flap, "lag_differential")->per_rev, find_mode(rigid, "lag_differential")->per_rev, 0.05);
 }
 
 TEST(RotorModes, CollectiveModeIsTheHubPulsesRingDown) {

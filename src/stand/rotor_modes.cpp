@@ -141,6 +141,16 @@ RotorModes rotor_modes(ModelPtr model, double throttle, double speed_rad_s, cons
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) scaled(i, j) *= x[j].step / x[i].step;
   Eigen::EigenSolver<Eigen::MatrixXd> eig(scaled);
+  // The sense in which each blade's hinge coordinate turns the blade about the shaft (+1 or -1):
+  // the mirrored skew hinges need not share it.
+  double hinge_sense[kBladesPerRotor];
+  {
+    const double* shaft = start->xaxis + 3 * sim.model()->dof_jntid[rotor.spin_dof];
+    for (std::size_t b = 0; b < kBladesPerRotor; ++b) {
+      const double* axis = start->xaxis + 3 * sim.model()->dof_jntid[rotor.blades[b].hinge_dof];
+      hinge_sense[b] = axis[0] * shaft[0] + axis[1] * shaft[1] + axis[2] * shaft[2] >= 0 ? 1.0 : -1.0;
+    }
+  }
   for (int k = 0; k < n; ++k) {
     const std::complex<double> mu = eig.eigenvalues()[k];
     if (std::abs(mu) < 1e-9 || mu.imag() < 0) continue;  // a deadbeat state; one of each pair
@@ -160,15 +170,21 @@ RotorModes rotor_modes(ModelPtr model, double throttle, double speed_rad_s, cons
     mode.per_rev = lambda.imag() / omega;
     mode.damping_ratio = -lambda.real() / std::abs(lambda);
     mode.time_constant_s = lambda.real() < 0 ? -1 / lambda.real() : std::numeric_limits<double>::infinity();
-    // A lag mode moves the hinges; the collective one, where both blades swing the same way
-    // about the shaft, reacts on the hub, the differential one (blades against each other)
-    // leaves it still by symmetry.
-    double hinge_rate = 0, hub_rate = std::abs(v[2 * kBladesPerRotor]);
-    for (std::size_t b = 0; b < kBladesPerRotor; ++b) hinge_rate += std::abs(v[kBladesPerRotor + b]);
+    // A lag mode moves the hinges: collective where both blades swing the same way about the
+    // shaft (it reacts on the hub), differential where they swing against each other. Told
+    // apart by the hinge rates' sum and difference, each taken in the sense its hinge axis
+    // turns about the shaft. (Whether the hub moved was the test until session 13; with
+    // flap-compliant blades the differential mode moves the hub a little, through the flap.)
+    std::complex<double> same = 0, against = 0;
+    for (std::size_t b = 0; b < kBladesPerRotor; ++b) {
+      const std::complex<double> rate = v[kBladesPerRotor + b] * hinge_sense[b];
+      same += rate;
+      against += b == 0 ? rate : -rate;
+    }
     if (groups["flap"] > groups["hinge"] && groups["flap"] > 0.1 * total) {
       mode.name = "flap";
     } else if (mode.per_rev > 0.02 && share_hinge > 1e-4) {
-      mode.name = hub_rate > 1e-3 * hinge_rate ? "lag_collective" : "lag_differential";
+      mode.name = std::abs(same) >= std::abs(against) ? "lag_collective" : "lag_differential";
       // A perturbed hinge with dry friction sticks; what moves is MuJoCo's soft friction
       // constraint relaxing (its solref time constant, 0.02 s by default), not a lag mode.
       if (sticking) mode.name = "hinge_stuck";
