@@ -206,9 +206,13 @@ GapResult run_metrics_gap(const GapOptions& o) {
         Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n_train, kc);
         std::vector<double> best_gain(kc, -1);
         for (std::size_t i = 0; i < probes.size(); ++i) {
-          if (probes[i].cand != ci || !probe_points[i].ok) continue;
+          if (probes[i].cand != ci) continue;
           const int j = probes[i].comp;
           const Component& k = comps[c.comps[j]];
+          if (!probe_points[i].ok) {
+            c.scan.push_back({{"component", k.label()}, {"value", probes[i].value}, {"chi2", nullptr}, {"error", probe_points[i].error}});
+            continue;
+          }
           const Eigen::VectorXd zp = z_of(probe_points[i].sim, train);
           const double gain = z_cur.squaredNorm() - zp.squaredNorm();
           c.scan.push_back({{"component", k.label()}, {"value", probes[i].value}, {"chi2", zp.squaredNorm()}});

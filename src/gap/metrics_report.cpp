@@ -68,6 +68,15 @@ std::string report_md(const nlohmann::json& g) {
          << " | " << fmt(e.value("drop", nlohmann::json())) << " | " << fmt(e.value("p", nlohmann::json()), 3) << " | " << values << " | "
          << fmt(e["weight"], 2) << " |\n";
     }
+    // A scan point the simulator could not evaluate is a finding in itself (a model that
+    // cannot hold a value in its range), and it changes where the fit starts: listed.
+    std::string failed;
+    int n_failed = 0;
+    for (const auto& e : s["candidates"])
+      for (const auto& pt : e["scan"])
+        if (pt.contains("error") && pt["error"].is_string() && !pt["error"].get<std::string>().empty() && n_failed++ < 5)
+          failed += "\n- " + e["entry"].get<std::string>() + " at " + fmt(pt["value"]) + ": " + pt["error"].get<std::string>();
+    if (n_failed) md << "\n" << n_failed << " scan point(s) failed:" << failed << (n_failed > 5 ? "\n- ..." : "") << "\n";
     if (!s["too_many_parameters"].empty()) {
       md << "\nNot tried (more parameters than the fit metrics leave degrees of freedom for):";
       for (const auto& n : s["too_many_parameters"]) md << " " << n.get<std::string>();
