@@ -9,10 +9,8 @@
 // log written so far as a valid prefix.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/mount.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -25,31 +23,22 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/hongsim_process.h"
 #include "support/scratch_dir.h"
-
-extern char** environ;
 
 namespace hongsim {
 namespace {
 
 using testing_support::ScratchDir;
 using testing_support::slurp;
+using testing_support::source_path;
+using testing_support::spawn_hongsim;
 
-std::string source(const std::string& rel) { return (std::filesystem::path(HONGSIM_SOURCE_DIR) / rel).string(); }
-
-pid_t spawn(const std::vector<std::string>& args) {
-  std::vector<std::string> a = {HONGSIM_EXECUTABLE};
-  a.insert(a.end(), args.begin(), args.end());
-  a.push_back("--quiet");
-  std::vector<char*> argv;
-  for (auto& x : a) argv.push_back(x.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  EXPECT_EQ(posix_spawn(&pid, HONGSIM_EXECUTABLE, &fa, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&fa);
+// Every command here runs with --quiet and its stdout discarded.
+pid_t spawn(std::vector<std::string> args) {
+  args.push_back("--quiet");
+  const pid_t pid = spawn_hongsim(args, true);
+  EXPECT_GT(pid, 0);
   return pid;
 }
 
@@ -68,7 +57,8 @@ std::string check_output(const std::filesystem::path& file) {
   const std::string text = slurp(file);
   if (ext == ".json") {
     try {
-      (void)nlohmann::json::parse(text);
+      const nlohmann::json parsed = nlohmann::json::parse(text);
+      (void)parsed;
     } catch (const std::exception& e) {
       return "a half-written JSON (" + std::string(e.what()) + ")";
     }
@@ -135,7 +125,7 @@ void kill_and_rerun(const std::string& name, const std::vector<std::string>& arg
 TEST(KilledRuns, RunLeavesACsvPrefixAndRunsAgain) {
   ScratchDir dir("killed_run");
   const auto out = dir.path / "run";
-  kill_and_rerun("run", {"run", source("scenarios/hover_sea.yaml"), "--set", "duration=3", "--out", out.string()}, out, {0.4, 1.0});
+  kill_and_rerun("run", {"run", source_path("scenarios/hover_sea.yaml"), "--set", "duration=3", "--out", out.string()}, out, {0.4, 1.0});
   EXPECT_TRUE(std::filesystem::exists(out / "metrics.json"));
 }
 
@@ -145,10 +135,10 @@ TEST(KilledRuns, PaperLeavesCompleteFilesAndRunsAgain) {
   // in a few seconds.
   const auto index = dir.path / "paper.yaml";
   std::ofstream(index) << "comparisons:\n"
-                          "  - {id: hover.pos_err_max_m, metric: pos_err_max_m, sea: " << source("scenarios/hover_sea.yaml")
-                       << ", cea: " << source("scenarios/hover_cea.yaml") << ", paper_sea: 0.02, paper_cea: 0.03, better: sea_lower}\n"
-                          "  - {id: hover.pitch_err_max_deg, metric: pitch_err_max_deg, sea: " << source("scenarios/hover_sea.yaml")
-                       << ", cea: " << source("scenarios/hover_cea.yaml") << ", paper_sea: 1, paper_cea: 1, better: sea_lower}\n";
+                          "  - {id: hover.pos_err_max_m, metric: pos_err_max_m, sea: " << source_path("scenarios/hover_sea.yaml")
+                       << ", cea: " << source_path("scenarios/hover_cea.yaml") << ", paper_sea: 0.02, paper_cea: 0.03, better: sea_lower}\n"
+                          "  - {id: hover.pitch_err_max_deg, metric: pitch_err_max_deg, sea: " << source_path("scenarios/hover_sea.yaml")
+                       << ", cea: " << source_path("scenarios/hover_cea.yaml") << ", paper_sea: 1, paper_cea: 1, better: sea_lower}\n";
   const auto out = dir.path / "paper";
   kill_and_rerun("paper", {"paper", "--index", index.string(), "--set", "duration=3", "--out", out.string()}, out, {0.8, 2.0});
   EXPECT_TRUE(std::filesystem::exists(out / "paper.json"));
@@ -178,8 +168,8 @@ TEST(FailingDisk, AnUnwritableOutputDirectoryIsOneErrorBeforeAnySimulation) {
   std::ofstream(dir.path / "a_file") << "x";
   const auto under_a_file = (dir.path / "a_file" / "out").string();
   for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"run", source("scenarios/hover_sea.yaml")}, {"stand", "--quick"}, {"paper"},
-        {"gap", "--metrics", source("measured/pulsar_lag_angle.yaml")}, {"sweep", source("scenarios/sweeps/hover_mass_wind.yaml")}}) {
+       {std::vector<std::string>{"run", source_path("scenarios/hover_sea.yaml")}, {"stand", "--quick"}, {"paper"},
+        {"gap", "--metrics", source_path("measured/pulsar_lag_angle.yaml")}, {"sweep", source_path("scenarios/sweeps/hover_mass_wind.yaml")}}) {
     std::vector<std::string> a = args;
     a.insert(a.end(), {"--out", under_a_file});
     const auto start = std::chrono::steady_clock::now();
@@ -208,7 +198,7 @@ TEST(FailingDisk, AFullDiskStopsTheRunKeepingAValidLog) {
   if (!tiny.mounted) GTEST_SKIP() << "cannot mount a tmpfs here";
   const auto out = tiny.path / "run";
   // A 10 s hover logs about 900 kB: the disk fills a quarter of the way in.
-  EXPECT_EQ(run_to_end({"run", source("scenarios/hover_sea.yaml"), "--out", out.string(), "--no-plots"}), 1);
+  EXPECT_EQ(run_to_end({"run", source_path("scenarios/hover_sea.yaml"), "--out", out.string(), "--no-plots"}), 1);
   ASSERT_TRUE(std::filesystem::exists(out / "log.csv"));
   EXPECT_GT(std::filesystem::file_size(out / "log.csv"), 100000u);
   EXPECT_EQ(check_output(out / "log.csv"), "");

@@ -5,7 +5,6 @@
 // a MuJoCo warning would stop the run. The results repeat bit for bit when run again.
 // Measured from outside, as a user would: the process's VmRSS sampled from /proc.
 #include <gtest/gtest.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,17 +16,16 @@
 #include <thread>
 #include <vector>
 
+#include "support/hongsim_process.h"
 #include "support/scratch_dir.h"
-
-extern char** environ;
 
 namespace hongsim {
 namespace {
 
 using testing_support::ScratchDir;
 using testing_support::slurp;
-
-std::string source(const std::string& rel) { return (std::filesystem::path(HONGSIM_SOURCE_DIR) / rel).string(); }
+using testing_support::source_path;
+using testing_support::spawn_hongsim;
 
 long rss_kb(pid_t pid) {
   std::ifstream in("/proc/" + std::to_string(pid) + "/status");
@@ -46,14 +44,9 @@ struct Watched {
 };
 template <typename Progress>
 Watched run_watched(const std::vector<std::string>& args, Progress progress) {
-  std::vector<std::string> a = {HONGSIM_EXECUTABLE};
-  a.insert(a.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& x : a) argv.push_back(x.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
   Watched w;
-  if (posix_spawn(&pid, HONGSIM_EXECUTABLE, nullptr, nullptr, argv.data(), environ) != 0) return w;
+  const pid_t pid = spawn_hongsim(args, false);
+  if (pid < 0) return w;
   const auto start = std::chrono::steady_clock::now();
   int status = 0;
   while (waitpid(pid, &status, WNOHANG) == 0) {
@@ -89,7 +82,7 @@ TEST(LongFlight, OneHourHoverInGustsKeepsMemoryFlatAndRepeats) {
   std::vector<std::string> logs;
   for (int pass = 0; pass < 2; ++pass) {
     const auto out = dir.path / ("run" + std::to_string(pass));
-    const Watched w = run_watched({"run", source("scenarios/long/hover_gusts_1h.yaml"), "--out", out.string(), "--quiet", "--no-plots"},
+    const Watched w = run_watched({"run", source_path("scenarios/long/hover_gusts_1h.yaml"), "--out", out.string(), "--quiet", "--no-plots"},
                                   [&] { return size_or_zero(out / "log.csv"); });
     ASSERT_EQ(w.exit_code, 0) << "the hour did not fly to its end";
     // The first minute: 1200 of the log's 72,000 rows (20 Hz), by the log's size.
@@ -114,7 +107,7 @@ TEST(LongSweep, TwoHundredJobsKeepTheDriversMemoryFlatAndRepeat) {
   std::ostringstream seeds;
   for (int s = 1; s <= 200; ++s) seeds << (s > 1 ? ", " : "") << s;
   const auto spec = dir.path / "long.yaml";
-  std::ofstream(spec) << "name: long\ncommand: run\nbase: " << source("scenarios/hover_sea.yaml")
+  std::ofstream(spec) << "name: long\ncommand: run\nbase: " << source_path("scenarios/hover_sea.yaml")
                       << "\nset: [duration=0.3]\nseeds: [" << seeds.str() << "]\naxes:\n  - {key: effects.mass_error.delta_kg, values: [0]}\n";
   std::vector<std::string> tables;
   for (int pass = 0; pass < 2; ++pass) {

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
-#include <spawn.h>
 #include <unistd.h>
 #include <sys/wait.h>
 
@@ -18,11 +17,11 @@
 #include "io/json_file.h"
 #include "support/error_of.h"
 #include "support/expect_contains.h"
+#include "support/hongsim_process.h"
 #include "support/scratch_dir.h"
 #include "sweep/sweep_runner.h"
 #include "sweep/sweep_spec.h"
 
-extern char** environ;
 
 namespace hongsim::sweep {
 namespace {
@@ -106,13 +105,8 @@ TEST(Sweep, GapEvalSpecHasOneJobPerCaseOfThePlan) {
 }
 
 int run_cli(const std::vector<std::string>& args) {
-  std::vector<std::string> a = {HONGSIM_EXECUTABLE};
-  a.insert(a.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& s : a) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  pid_t pid;
-  if (posix_spawn(&pid, HONGSIM_EXECUTABLE, nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  const pid_t pid = testing_support::spawn_hongsim(args, false);
+  if (pid < 0) return -1;
   int status = 0;
   waitpid(pid, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -167,12 +161,8 @@ TEST(Sweep, KilledSweepLeavesCompleteJobsOnlyAndResumes) {
   const auto f = write_spec(dir, "s", "name: killed\ncommand: run\n" + kBase + "set: [duration=0.6]\nseeds: [1, 2, 3]\naxes:\n"
                                       "  - {key: effects.mass_error.delta_kg, values: [0, 0.1]}\n");
   const auto out = dir.path / "out";
-  std::vector<std::string> a = {HONGSIM_EXECUTABLE, "sweep", f.string(), "--out", out.string(), "--jobs", "2", "--quiet"};
-  std::vector<char*> argv;
-  for (auto& x : a) argv.push_back(x.data());
-  argv.push_back(nullptr);
-  pid_t pid;
-  ASSERT_EQ(posix_spawn(&pid, HONGSIM_EXECUTABLE, nullptr, nullptr, argv.data(), environ), 0);
+  const pid_t pid = testing_support::spawn_hongsim({"sweep", f.string(), "--out", out.string(), "--jobs", "2", "--quiet"}, false);
+  ASSERT_GT(pid, 0);
   const auto jobs = out / "jobs";
   for (int k = 0; k < 600 && !std::filesystem::exists(jobs / "0000" / "job.json"); ++k) usleep(50000);
   ASSERT_TRUE(std::filesystem::exists(jobs / "0000" / "job.json"));

@@ -107,18 +107,28 @@ std::unique_ptr<Experiment> make_experiment(const GapOptions& o, const EffectOve
 
 }  // namespace
 
-GapResult run_gap(const GapOptions& o) {
-  if (!o.metrics.empty()) return run_metrics_gap(o);
-  const auto wall_start = std::chrono::steady_clock::now();
-  if (o.out_dir.empty()) throw std::runtime_error("gap: no output directory");
+EffectLibrary gap_library(const GapOptions& o) {
   EffectLibrary lib = load_library(o.library.empty() ? bundled_library_path() : o.library);
   if (!o.entries.empty()) {
     std::vector<LibraryEntry> kept;
     for (const auto& name : o.entries) kept.push_back(lib.entry(name));
     lib.entries = kept;
   }
-  EffectOverlay model_overlay;
-  for (const auto& f : o.model_overlays) model_overlay = merge_overlays(model_overlay, read_overlay_file(f));
+  return lib;
+}
+
+EffectOverlay nominal_overlay(const GapOptions& o) {
+  EffectOverlay overlay;
+  for (const auto& f : o.model_overlays) overlay = merge_overlays(overlay, read_overlay_file(f));
+  return overlay;
+}
+
+GapResult run_gap(const GapOptions& o) {
+  if (!o.metrics.empty()) return run_metrics_gap(o);
+  const auto wall_start = std::chrono::steady_clock::now();
+  if (o.out_dir.empty()) throw std::runtime_error("gap: no output directory");
+  EffectLibrary lib = gap_library(o);
+  const EffectOverlay model_overlay = nominal_overlay(o);
   const std::unique_ptr<Experiment> experiment = make_experiment(o, model_overlay);
   const Experiment& ex = *experiment;
   const auto& ch = ex.channels();

@@ -20,7 +20,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gap/effect_library.h"
 #include "gap/selection.h"
+#include "sim/model_overlay.h"
 
 namespace hongsim::gap {
 
@@ -70,5 +72,10 @@ struct GapResult {
 
 // Throws std::runtime_error with a one-line reason on bad input.
 GapResult run_gap(const GapOptions& options);
+
+// What both workflows start from: the options' library (the bundled one unless given),
+// restricted to options.entries; and the nominal model's overlay (the --model files, in order).
+EffectLibrary gap_library(const GapOptions& options);
+EffectOverlay nominal_overlay(const GapOptions& options);
 
 }  // namespace hongsim::gap

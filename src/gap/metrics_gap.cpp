@@ -16,7 +16,6 @@
 #include "gap/fit.h"
 #include "gap/metric_model.h"
 #include "gap/metrics_report.h"
-#include "gap/replay.h"
 #include "gap/statistics.h"
 #include "io/atomic_file.h"
 #include "io/json_file.h"
@@ -88,14 +87,8 @@ std::string fmt(double v, int precision = 4) {
 GapResult run_metrics_gap(const GapOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
   if (o.out_dir.empty()) throw std::runtime_error("gap: no output directory");
-  EffectLibrary lib = load_library(o.library.empty() ? bundled_library_path() : o.library);
-  if (!o.entries.empty()) {
-    std::vector<LibraryEntry> kept;
-    for (const auto& name : o.entries) kept.push_back(lib.entry(name));
-    lib.entries = kept;
-  }
-  EffectOverlay model_overlay;
-  for (const auto& f : o.model_overlays) model_overlay = merge_overlays(model_overlay, read_overlay_file(f));
+  EffectLibrary lib = gap_library(o);
+  const EffectOverlay model_overlay = nominal_overlay(o);
   const MetricModel mm(load_measured_metrics(o.metrics), model_overlay);
   const auto& metrics = mm.metrics().metrics;
   const int M = static_cast<int>(metrics.size());
