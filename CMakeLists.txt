@@ -11,21 +11,22 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 
 # -DHONGSIM_SANITIZE=ON: the whole project (library, plugins, CLI, tests) under AddressSanitizer
-# and UndefinedBehaviorSanitizer, any report fatal (scripts/sanitize.sh runs the fast tests so).
+# and UndefinedBehaviorSanitizer, any report fatal.
+# -DHONGSIM_FUZZ=ON (clang only; implies HONGSIM_SANITIZE): the same, every object also
+# instrumented for libFuzzer's coverage, plus the fuzz targets of fuzz/. One such tree serves
+# both the fuzz targets (scripts/fuzz.sh) and the fast suite under the sanitizers
+# (scripts/sanitize.sh): the library is compiled once for both.
 option(HONGSIM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
-if(HONGSIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
-  add_link_options(-fsanitize=address,undefined)
-endif()
-
-# -DHONGSIM_FUZZ=ON (clang only): the library instrumented for libFuzzer (coverage) under ASan
-# and UBSan, and the fuzz targets of fuzz/ (scripts/fuzz.sh builds and runs them).
-option(HONGSIM_FUZZ "Build the libFuzzer targets (clang)" OFF)
+option(HONGSIM_FUZZ "Build the libFuzzer targets (clang; implies HONGSIM_SANITIZE)" OFF)
 if(HONGSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "HONGSIM_FUZZ needs clang (CXX=clang++ CC=clang)")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  set(HONGSIM_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(HONGSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

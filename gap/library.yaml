@@ -8,6 +8,8 @@
 #   range    the physically plausible values, for every component (the fit is bounded by it,
 #            `gap-eval` draws hidden values from it)
 #   fit      false: held at the model's value, written to the overlay but not fitted
+#   components  the indices of a vector's components that are fitted (default all); the
+#            others are held at their absent values
 # `experiments`: scenarios and stand protocols (under scenarios/; protocols under stand/) that
 # excite the effect, the first one being where `gap-eval` hides it. `separates`: why these
 # experiments tell it from its neighbours.
@@ -162,8 +164,23 @@ entries:
   # The airframe in fixed-wing flight (issue 14, case B): every size and polar value of the wing
   # is an estimate (docs/airframe.md), so each is a candidate for what Table I's 9 A cruise says
   # the model lacks. Excited by the 9 m/s cruise and the transition, not by hover. The wing's
-  # chord and its place along the body are not here: the model checks its aerodynamics against
-  # the airframe's geoms, so they need a generated model variant, not an overlay.
+  # place along the body is the centre of mass's (com_offset_z): the balance sets the margin.
+  - name: wing_chord
+    description: the main wing's chord, i.e. its area at Table I's span, with the elevons on its trailing edge, its mass and the balance kept (a model variant generated from the MJCF, sim/wing_chord_model.h)
+    source: bundled 0.22 m, read off the paper's photographs as span:chord ~4.9:1 (mjcf/hong_he.xml); perspective and reading error of +-20 % give 0.18-0.27 m (estimate)
+    parameters:
+      - {key: wing_aero.wing.chord, absent: 0.22, range: [0.18, 0.27]}
+    experiments: [cruise_sea.yaml, transition_sea.yaml]
+    separates: lift and induced drag at every speed scale with the area, the lift slope falls with the aspect ratio; a stall or camber change acts at high or every incidence alone
+
+  - name: com_offset_z
+    description: the centre of mass along the body (z, towards the tail), i.e. the static margin in wing-borne flight (along the thrust in hover, where it hardly shows)
+    source: bundled at the layout's ~10 %-chord margin ahead of the neutral point (mjcf/hong_he.xml); flying wings balance at 10-25 % of the chord, a battery slid by a third of its length is 2.3 cm; +-2.5 cm (estimate)
+    parameters:
+      - {key: com_offset.offset_B_m, absent: [-0.002, 0, 0], range: [-0.025, 0.025], components: [2]}
+    experiments: [cruise_sea.yaml, transition_sea.yaml]
+    separates: the elevon trim in cruise moves with the dynamic pressure, and with it the trim drag; no trim moment in hover (com_offset's x is the hover's)
+
   - name: wing_stall
     description: the main wing's stall angle, i.e. its maximum lift (and where the flat-plate branch takes over)
     source: bundled 14 deg for a thin section at Re ~1.3e5 (9 m/s, 0.22 m); low-Re sections stall at 10-14 deg, parts of the wing in the slipstream later (delayed separation); 10-20 deg

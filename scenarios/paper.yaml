@@ -102,5 +102,6 @@ comparisons:
        (chord 0.30 m: 25-28 A, pitch_min -69 to -80 deg; docs/flight.md): it takes the real wing's area and
        maximum lift together, which the paper does not give. hongsim gap --metrics measured/table1_cruise.yaml
        (docs/validation.md): no library entry within its physical range explains it (verdict unexplained; the
-       best single one, jet_lift 0.72, leaves the cruise 8.5 sigma off and takes the held-out transition to -70 deg)."}
+       best single ones, the centre of mass 2.5 cm aft and the chord 0.18 m, both on their bounds, leave the
+       cruise 8 sigma off)."}
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The libFuzzer targets of fuzz/ (issue 16 §1): builds them with clang under ASan + UBSan into
-# build-fuzz/, then runs each for SECONDS (default 600) or RUNS executions, whichever comes
+# build-sanitize/ (scripts/sanitized_build.sh), then runs each for SECONDS (default 600) or RUNS executions, whichever comes
 # first, on a working corpus in out/fuzz/corpus/<target> seeded from the repo's own files
 # of that kind and fuzz/corpus/<target>.
 # Findings (crash-*, timeout-*, oom-*) go to out/fuzz/artifacts/<target>/; each run's final
@@ -24,9 +24,7 @@ declare -A seeds=([scenario]="scenarios scenarios/common scenarios/gap" [overlay
 export ASAN_OPTIONS="abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp"
-CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHONGSIM_FUZZ=ON \
-  -DBUILD_TESTING=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
+scripts/sanitized_build.sh "${targets[@]/#/fuzz_}"
 status=0
 for t in "${targets[@]}"; do
   corpus="out/fuzz/corpus/$t" artifacts="out/fuzz/artifacts/$t/"
@@ -34,7 +32,7 @@ for t in "${targets[@]}"; do
   # -timeout: a hang is an input taking over 10 s; -rss_limit_mb/-malloc_limit_mb: unbounded
   # allocation is a finding; -max_len: inputs up to 64 kB (a few hundred log rows).
   # shellcheck disable=SC2086  # the seed directories are a word list
-  if ! "build-fuzz/fuzz/fuzz_$t" "$corpus" "fuzz/corpus/$t" ${seeds[$t]} -max_total_time="$seconds" -runs="$runs" "${seed_arg[@]}" \
+  if ! "build-sanitize/fuzz/fuzz_$t" "$corpus" "fuzz/corpus/$t" ${seeds[$t]} -max_total_time="$seconds" -runs="$runs" "${seed_arg[@]}" \
        -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 -max_len=65536 -print_final_stats=1 \
        -artifact_prefix="$artifacts" > "out/fuzz/$t.log" 2>&1; then
     status=1

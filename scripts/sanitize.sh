@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The fast test suite under AddressSanitizer + UndefinedBehaviorSanitizer (issue 16 §2), in its
-# own build tree (build-asan/, RelWithDebInfo). Any report fails the test that triggers it.
+# The fast test suite under AddressSanitizer + UndefinedBehaviorSanitizer (issue 16 §2), in the
+# sanitized tree build-sanitize/ (scripts/sanitized_build.sh, shared with the fuzz targets).
+# Any report fails the test that triggers it.
 #   scripts/sanitize.sh [ctest options...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -9,6 +10,5 @@ cd "$(dirname "$0")/.."
 # is fatal.
 export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHONGSIM_SANITIZE=ON >/dev/null
-cmake --build build-asan -j"$(nproc)"
-ctest --test-dir build-asan -L fast --output-on-failure -j"$(nproc)" "$@"
+scripts/sanitized_build.sh hongsim hongsim_tests
+ctest --test-dir build-sanitize -L fast --output-on-failure -j"$(nproc)" "$@"

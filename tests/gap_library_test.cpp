@@ -116,6 +116,12 @@ TEST(GapLibrary, EntryOverlayAndAbsentValuesFollowTheFittedComponents) {
   o = entry_overlay(com, {0.004, 0, -0.001});
   EXPECT_EQ(o["com_offset"]["offset_B_m"], (std::vector<double>{0.004, 0, -0.001}));
   EXPECT_CONTAINS(error_of([&] { entry_overlay(com, {0.004}); }), "com_offset");
+  // `components: [2]`: the centre of mass along z alone, x and y held at their absent values.
+  const LibraryEntry& com_z = lib.entry("com_offset_z");
+  EXPECT_EQ(com_z.fitted_size(), 1);
+  EXPECT_EQ(absent_values(com_z), std::vector<double>{0.0});
+  o = entry_overlay(com_z, {0.015});
+  EXPECT_EQ(o["com_offset"]["offset_B_m"], (std::vector<double>{-0.002, 0, 0.015}));
   // Every entry's overlay at its absent values applies to the bundled model.
   ModelPtr m = load_model(bundled_model("hong_he.xml"));
   for (const auto& e : lib.entries)
@@ -211,6 +217,16 @@ TEST_F(GapLibraryBad, AbsentOutsideTheRange) {
   EXPECT_CONTAINS(e, "esc_lag.tau_s");
   e = error(library_text("{key: esc_lag.tau_s, range: [0, 0.04]}"));
   EXPECT_CONTAINS(e, "absent");
+}
+
+TEST_F(GapLibraryBad, ComponentsOutsideTheVectorOrRepeated) {
+  const std::string com = "{key: com_offset.offset_B_m, absent: [0, 0, 0], range: [-0.02, 0.02], components: ";
+  EXPECT_EQ(error(library_text(com + "[0, 2]}")), "");
+  std::string e = error(library_text(com + "[3]}"));
+  EXPECT_CONTAINS(e, "component 3");
+  EXPECT_CONTAINS(e, "0..2");
+  EXPECT_CONTAINS(error(library_text(com + "[1, 1]}")), "repeated");
+  EXPECT_CONTAINS(error(library_text(com + "[]}")), "list of component indices");
 }
 
 TEST_F(GapLibraryBad, DuplicateName) {

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/mount.h>
+#include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -42,10 +43,14 @@ pid_t spawn(std::vector<std::string> args) {
   return pid;
 }
 
-// Exit status of `args` run to the end.
-int run_to_end(const std::vector<std::string>& args) {
+// Exit status of `args` run to the end (-1 if it did not exit, e.g. it crashed); its stderr
+// into `stderr_file` if given.
+int run_to_end(std::vector<std::string> args, const std::filesystem::path& stderr_file = {}) {
+  args.push_back("--quiet");
+  const pid_t pid = spawn_hongsim(args, true, stderr_file);
+  EXPECT_GT(pid, 0);
   int status = 0;
-  waitpid(spawn(args), &status, 0);
+  waitpid(pid, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -190,6 +195,15 @@ struct TinyFilesystem {
   ~TinyFilesystem() {
     if (mounted) ::umount(path.c_str());
   }
+  // Empties the filesystem, then fills it but for `free_bytes`.
+  void leave(std::uintmax_t free_bytes) {
+    for (const auto& e : std::filesystem::directory_iterator(path)) std::filesystem::remove_all(e.path());
+    struct statvfs st {};
+    ASSERT_EQ(::statvfs(path.c_str(), &st), 0);
+    const std::uintmax_t avail = static_cast<std::uintmax_t>(st.f_bavail) * st.f_frsize;
+    ASSERT_GT(avail, free_bytes);
+    std::ofstream(path / "filler", std::ios::binary) << std::string(avail - free_bytes, 'x');
+  }
 };
 
 TEST(FailingDisk, AFullDiskStopsTheRunKeepingAValidLog) {
@@ -203,6 +217,47 @@ TEST(FailingDisk, AFullDiskStopsTheRunKeepingAValidLog) {
   EXPECT_GT(std::filesystem::file_size(out / "log.csv"), 100000u);
   EXPECT_EQ(check_output(out / "log.csv"), "");
   EXPECT_FALSE(std::filesystem::exists(out / "metrics.json"));
+}
+
+// The stand, the paper suite and the gap workflow on a disk that fills while they write
+// (stand.json and its plots at the end, the paper's run logs during the runs, the gap's
+// report and plots): each stops with the system's reason in one line, and every file it
+// left at a final path is complete or a valid log prefix. (A gnuplot PNG truncated by the
+// full disk reached its final path before plots checked gnuplot's output for the end chunk.)
+TEST(FailingDisk, AFullDiskStopsStandPaperAndGapWithTheReasonKeepingValidFiles) {
+  ScratchDir dir("full_disk_commands");
+  TinyFilesystem tiny(dir.path / "tiny");
+  if (!tiny.mounted) GTEST_SKIP() << "cannot mount a tmpfs here";
+  const auto index = dir.path / "paper.yaml";
+  std::ofstream(index) << "comparisons:\n"
+                          "  - {id: hover.pos_err_max_m, metric: pos_err_max_m, sea: " << source_path("scenarios/hover_sea.yaml")
+                       << ", cea: " << source_path("scenarios/hover_cea.yaml") << ", paper_sea: 0.02, paper_cea: 0.03, better: sea_lower}\n";
+  const auto metrics = dir.path / "m.yaml";
+  std::ofstream(metrics) << "stand: {revolutions: 6}\nmetrics:\n"
+                            "  - {id: g, value: 80, sigma: 2, source: test, stand: gamma0_deg, at: {thrust_n: 9}}\n"
+                            "  - {id: k, value: 4, sigma: 0.2, source: test, stand: k_a_n_m, at: {thrust_n: 9}}\n";
+  struct Case {
+    std::string name;
+    std::vector<std::string> args;
+    std::uintmax_t free_bytes;  // less than the command writes (measured: stand 290 kB, paper 560 kB, gap 72 kB)
+  };
+  const std::vector<Case> cases = {
+      {"stand", {"stand", "--quick"}, 160 * 1024},
+      {"paper", {"paper", "--index", index.string(), "--set", "duration=3"}, 160 * 1024},
+      {"gap", {"gap", "--metrics", metrics.string(), "--entries", "hinge_friction", "--max-iterations", "2"}, 40 * 1024},
+  };
+  for (const Case& c : cases) {
+    tiny.leave(c.free_bytes);
+    const auto out = tiny.path / c.name;
+    std::vector<std::string> args = c.args;
+    args.insert(args.end(), {"--out", out.string()});
+    const auto err_file = dir.path / (c.name + ".stderr");
+    EXPECT_EQ(run_to_end(args, err_file), 1) << c.name;
+    const std::string err = slurp(err_file);
+    EXPECT_NE(err.find("No space left on device"), std::string::npos) << c.name << ": " << err;
+    const KillReport r = check_directory(out, c.name + " on a full disk");
+    std::printf("[full disk] %s: %d output file(s) valid, %d temporary; %s", c.name.c_str(), r.outputs, r.temporaries, err.c_str());
+  }
 }
 
 }  // namespace

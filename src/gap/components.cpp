@@ -30,9 +30,8 @@ std::vector<Component> library_components(EffectLibrary& lib, const std::vector<
       if (!m)
         throw std::runtime_error(lib.file.string() + ": entry '" + lib.entries[e].name + "': the model has no parameter '" +
                                  p.key + "'");
-      if (!p.fit) continue;
       const auto v = param_vector(m, p.key);
-      for (int i = 0; i < p.size(); ++i) out.push_back({e, p.key, p.size() > 1 ? i : -1, p.lo, p.hi, v.at(i)});
+      for (int i : p.fitted_components()) out.push_back({e, p.key, p.size() > 1 ? i : -1, p.lo, p.hi, v.at(i), v});
     }
   return out;
 }
@@ -40,11 +39,7 @@ std::vector<Component> library_components(EffectLibrary& lib, const std::vector<
 EffectOverlay components_overlay(const std::vector<Component>& comps, const std::vector<int>& use,
                                  const std::vector<double>& theta) {
   std::map<std::string, std::vector<double>> values;
-  for (const auto& c : comps) {
-    auto& v = values[c.key];
-    v.resize(std::max<std::size_t>(v.size(), c.index < 0 ? 1 : c.index + 1));
-    v[c.index < 0 ? 0 : c.index] = c.baseline;
-  }
+  for (const auto& c : comps) values[c.key] = c.parameter_baseline;
   std::map<std::string, bool> touched;
   for (std::size_t k = 0; k < use.size(); ++k) {
     const Component& c = comps[use[k]];

@@ -18,6 +18,7 @@ struct Component {
   std::string key;   // parameter name
   int index;         // component within the parameter, -1 for a scalar parameter
   double lo, hi, baseline;
+  std::vector<double> parameter_baseline;  // every component of the parameter, for the overlay
   std::string label() const { return key + (index >= 0 ? "[" + std::to_string(index) + "]" : ""); }
 };
 

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -34,7 +35,7 @@ void check_keys(const std::filesystem::path& f, const YAML::Node& n, const std::
 
 LibraryParameter read_parameter(const std::filesystem::path& f, const YAML::Node& n, const std::string& entry) {
   if (!n.IsMap()) fail(f, n, entry + ": a parameter must be a mapping {key, absent, range}");
-  check_keys(f, n, {"key", "absent", "range", "fit"});
+  check_keys(f, n, {"key", "absent", "range", "fit", "components"});
   LibraryParameter p;
   p.key = text(f, n, "key");
   const ParamSpec* spec = find_param_spec(p.key);
@@ -57,14 +58,32 @@ LibraryParameter read_parameter(const std::filesystem::path& f, const YAML::Node
   for (double a : p.absent)
     if (a < p.lo || a > p.hi) fail(f, n, entry + ": " + p.key + ": absent value outside its range");
   if (n["fit"]) p.fit = n["fit"].as<bool>();
+  if (const YAML::Node c = n["components"]) {
+    if (!c.IsSequence() || c.size() == 0) fail(f, c, entry + ": " + p.key + ": 'components' is a list of component indices");
+    for (const auto& i : c) {
+      const int k = i.as<int>();
+      if (k < 0 || k >= p.size() || std::count(p.components.begin(), p.components.end(), k))
+        fail(f, i, entry + ": " + p.key + ": component " + std::to_string(k) + " repeated or not in 0.." +
+                       std::to_string(p.size() - 1));
+      p.components.push_back(k);
+    }
+  }
   return p;
 }
 
 }  // namespace
 
+std::vector<int> LibraryParameter::fitted_components() const {
+  if (!fit) return {};
+  if (!components.empty()) return components;
+  std::vector<int> all(absent.size());
+  for (int i = 0; i < size(); ++i) all[i] = i;
+  return all;
+}
+
 int LibraryEntry::fitted_size() const {
   int n = 0;
-  for (const auto& p : parameters) n += p.fit ? p.size() : 0;
+  for (const auto& p : parameters) n += static_cast<int>(p.fitted_components().size());
   return n;
 }
 
@@ -127,8 +146,9 @@ EffectOverlay entry_overlay(const LibraryEntry& entry, const std::vector<double>
   for (const auto& p : entry.parameters) {
     if (!p.fit) continue;
     const auto [effect, key] = split_param_name(p.key);
-    o[effect][key].assign(values.begin() + k, values.begin() + k + p.size());
-    k += p.size();
+    std::vector<double> v = p.absent;
+    for (int i : p.fitted_components()) v[i] = values[k++];
+    o[effect][key] = v;
   }
   return o;
 }
@@ -136,7 +156,7 @@ EffectOverlay entry_overlay(const LibraryEntry& entry, const std::vector<double>
 std::vector<double> absent_values(const LibraryEntry& entry) {
   std::vector<double> v;
   for (const auto& p : entry.parameters)
-    if (p.fit) v.insert(v.end(), p.absent.begin(), p.absent.end());
+    for (int i : p.fitted_components()) v.push_back(p.absent[i]);
   return v;
 }
 

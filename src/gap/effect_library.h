@@ -15,7 +15,11 @@ struct LibraryParameter {
   std::vector<double> absent;  // one value per component
   double lo = 0, hi = 0;       // physical range of every component
   bool fit = true;             // false: held at the model's value
+  // The components fitted (all if empty): `components: [2]` fits only the third of a vector,
+  // the others held at their absent values (the centre of mass along body z alone).
+  std::vector<int> components;
   int size() const { return static_cast<int>(absent.size()); }
+  std::vector<int> fitted_components() const;  // empty if !fit
 };
 
 struct LibraryEntry {
@@ -42,7 +46,8 @@ bool is_stand_experiment(const std::string& experiment);
 EffectLibrary load_library(const std::filesystem::path& file);
 
 // An overlay setting the fitted components of `entry` to `values` (fitted_size() numbers, in
-// parameter order); held parameters are left out (they keep the model's values).
+// parameter order); held parameters are left out (they keep the model's values), held
+// components of a fitted parameter are written at their absent values.
 EffectOverlay entry_overlay(const LibraryEntry& entry, const std::vector<double>& values);
 // The entry's absent values for its fitted components, in the same order.
 std::vector<double> absent_values(const LibraryEntry& entry);

@@ -67,8 +67,10 @@ std::vector<double> draw_hidden(const LibraryEntry& e, std::mt19937_64& rng) {
   const std::vector<double> absent = absent_values(e);
   std::vector<double> lo, hi;
   for (const auto& p : e.parameters)
-    if (p.fit)
-      for (int i = 0; i < p.size(); ++i) { lo.push_back(p.lo); hi.push_back(p.hi); }
+    for (std::size_t i = 0; i < p.fitted_components().size(); ++i) {
+      lo.push_back(p.lo);
+      hi.push_back(p.hi);
+    }
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (;;) {
     std::vector<double> v(absent.size());

@@ -6,7 +6,7 @@
 
 #include "gap/replay.h"
 #include "io/one_line.h"
-#include "sim/blade_flap_model.h"
+#include "sim/model_variant.h"
 #include "sim/params.h"
 #include "sim/runner.h"
 #include "stand/quasi_steady_calibration.h"

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -238,6 +239,24 @@ void run_gnuplot(const std::filesystem::path& png, const std::filesystem::path& 
   }
 }
 
+// True if the file's last 12 bytes are PNG's IEND chunk (length 0, type, CRC).
+bool ends_with_png_end_chunk(const std::filesystem::path& file, std::uintmax_t size) {
+  static const char kEnd[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', '\xae', '\x42', '\x60', '\x82'};
+  if (size < sizeof kEnd) return false;
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(size - sizeof kEnd));
+  char tail[sizeof kEnd];
+  return static_cast<bool>(in.read(tail, sizeof tail)) && std::equal(tail, tail + sizeof tail, kEnd);
+}
+
+// ": No space left on device" if the filesystem holding `file` is full, else "" (gnuplot does
+// not say why its output is short).
+std::string full_disk_note(const std::filesystem::path& file) {
+  struct statvfs st {};
+  const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  return ::statvfs(dir.c_str(), &st) == 0 && st.f_bavail == 0 ? ": No space left on device" : "";
+}
+
 // Removes the script and an uncommitted PNG on every exit path.
 struct TempFiles {
   std::filesystem::path script, png;
@@ -270,9 +289,15 @@ void render(const std::filesystem::path& png, int width, int height, const std::
   }
   run_gnuplot(png, temp.script);
 
+  // gnuplot exits 0 when cairo's writes fail (a full disk): an empty PNG, or one without its
+  // end chunk, must not reach the final path.
   std::error_code ec;
-  if (std::filesystem::file_size(temp.png, ec) == 0 || ec) {
-    fail(png, "gnuplot wrote no image");
+  const auto size = std::filesystem::file_size(temp.png, ec);
+  if (size == 0 || ec) {
+    fail(png, "gnuplot wrote no image" + full_disk_note(temp.png));
+  }
+  if (!ends_with_png_end_chunk(temp.png, size)) {
+    fail(png, "gnuplot wrote a truncated image" + full_disk_note(temp.png));
   }
   commit_temp_file(temp.png, png);
 }

@@ -9,12 +9,13 @@
 #include "fsw/plugin_loader.h"
 #include "io/json_file.h"
 #include "sensors/sensor_config.h"
-#include "sim/blade_flap_model.h"
+#include "sim/model_variant.h"
 #include "sim/hold_weld.h"
 #include "sim/model.h"
 #include "sim/model_overlay.h"
 #include "sim/params.h"
 #include "sim/quasi_steady_model.h"
+#include "sim/wing_chord_model.h"
 
 namespace hongsim {
 
@@ -25,9 +26,16 @@ ModelPtr scenario_model(const Scenario& s) {
   };
   if (s.rotor_model == "quasi_steady") {
     const std::filesystem::path stand = s.rotor_from_stand.empty() ? bundled_stand_result() : s.rotor_from_stand;
-    ModelPtr model = load_quasi_steady_model(s.model, quasi_steady_params_from_stand(io::read_json(stand), stand.string()));
+    const QuasiSteadyRotorParams params = quasi_steady_params_from_stand(io::read_json(stand), stand.string());
+    ModelPtr model = load_quasi_steady_model(s.model, params);
     apply_overlays(model.get());
-    return model;
+    if (!wants_wing_chord_variant(model.get())) return model;
+    const mjModel* asked = model.get();
+    ModelPtr variant = load_quasi_steady_model(s.model, params, kQuasiSteadyTimestep_s, [&](mjcf::Document& doc) {
+      set_wing_chord(doc, asked, s.model.string() + ": wing_chord model: ");
+    });
+    apply_overlays(variant.get());
+    return variant;
   }
   return load_model_with_overlays(s.model, apply_overlays);
 }

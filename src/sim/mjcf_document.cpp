@@ -62,10 +62,10 @@ Document::Document(const std::filesystem::path& file) {
   }
 }
 
-tinyxml2::XMLElement* Document::find_body(const std::string& name) {
+tinyxml2::XMLElement* Document::find(const char* tag, const std::string& name) {
   XMLElement* found = nullptr;
   for_each_element([&](XMLElement* e) {
-    if (!found && std::string(e->Name()) == "body" && e->Attribute("name") && name == e->Attribute("name")) found = e;
+    if (!found && std::string(e->Name()) == tag && e->Attribute("name") && name == e->Attribute("name")) found = e;
     return false;
   });
   return found;

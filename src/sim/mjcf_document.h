@@ -1,7 +1,8 @@
 #pragma once
 // An MJCF file as an editable XML document (tinyxml2), for the model variants hongsim
 // generates from the bundled MJCF instead of keeping second hand-written copies: the
-// quasi_steady rotor (sim/quasi_steady_model.h), flap-compliant blades (sim/blade_flap_model.h).
+// quasi_steady rotor (sim/quasi_steady_model.h), flap-compliant blades (sim/blade_flap_model.h),
+// a main wing of another chord (sim/wing_chord_model.h).
 // The includes are inlined as MuJoCo's parser would, so the text compiles from any folder.
 #include <tinyxml2.h>
 
@@ -23,7 +24,9 @@ class Document {
   // Every element below the root, depth first; `f(e)` returns true when it deleted e.
   template <typename F>
   void for_each_element(const F& f) { visit(root(), f); }
-  tinyxml2::XMLElement* find_body(const std::string& name);  // null if none
+  // The first element <tag name="name">, null if none.
+  tinyxml2::XMLElement* find(const char* tag, const std::string& name);
+  tinyxml2::XMLElement* find_body(const std::string& name) { return find("body", name); }
   // Sets the timestep on every <option> (MuJoCo merges them in order), adding one if none.
   void set_timestep(double timestep_s);
   // Appends <numeric name data> to the first <custom> (made if absent), replacing any

@@ -60,7 +60,7 @@ LumpedInertial lump(const mjModel* m, const mjData* d, const RotorRef& r) {
 }  // namespace
 
 std::string quasi_steady_mjcf(const std::filesystem::path& mjcf, const QuasiSteadyRotorParams& params,
-                              double timestep_s) {
+                              double timestep_s, const MjcfEdit& edit) {
   const std::string where = mjcf.string() + ": quasi_steady model: ";
   ModelPtr full = load_model(mjcf);
   const mjModel* m = full.get();
@@ -92,6 +92,7 @@ std::string quasi_steady_mjcf(const std::filesystem::path& mjcf, const QuasiStea
       throw std::runtime_error(where + "a blade carries a body of its own");
 
   mjcf::Document doc(mjcf);
+  if (edit) edit(doc);
 
   // Blades, and every element that names a removed body or joint (sensors, exclusions,
   // equalities, actuators).
@@ -162,8 +163,8 @@ std::string quasi_steady_mjcf(const std::filesystem::path& mjcf, const QuasiStea
 }
 
 ModelPtr load_quasi_steady_model(const std::filesystem::path& mjcf, const QuasiSteadyRotorParams& params,
-                                 double timestep_s) {
-  return mjcf::load_generated(quasi_steady_mjcf(mjcf, params, timestep_s), mjcf.string() + ": quasi_steady model");
+                                 double timestep_s, const MjcfEdit& edit) {
+  return mjcf::load_generated(quasi_steady_mjcf(mjcf, params, timestep_s, edit), mjcf.string() + ": quasi_steady model");
 }
 
 QuasiSteadyRotorParams quasi_steady_params_from_stand(const nlohmann::json& stand, const std::string& where) {

@@ -14,25 +14,30 @@
 // 1 kHz clock, which needs the step to divide 1 ms. The stand check at two steps
 // (stand/quasi_steady_calibration.h) measures what is left.
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "physics/quasi_steady_rotor.h"
+#include "sim/mjcf_document.h"
 #include "sim/model.h"
 
 namespace hongsim {
 
 constexpr double kQuasiSteadyTimestep_s = 1e-3;
 
+// Further edits of the document before the rotor's are made (a variant's, sim/model_variant.h).
+using MjcfEdit = std::function<void(mjcf::Document&)>;
+
 // The generated MJCF text. Throws std::runtime_error naming the file on a model without
 // rotors, without blades, or with asset files (not supported: they would need their paths).
 std::string quasi_steady_mjcf(const std::filesystem::path& mjcf, const QuasiSteadyRotorParams& params,
-                              double timestep_s = kQuasiSteadyTimestep_s);
+                              double timestep_s = kQuasiSteadyTimestep_s, const MjcfEdit& edit = {});
 
 // The same, compiled and validated (sim/model.h's load_model).
 ModelPtr load_quasi_steady_model(const std::filesystem::path& mjcf, const QuasiSteadyRotorParams& params,
-                                 double timestep_s = kQuasiSteadyTimestep_s);
+                                 double timestep_s = kQuasiSteadyTimestep_s, const MjcfEdit& edit = {});
 
 // The calibration in a stand.json ("quasi_steady": {"params": {name: [values]}}, written by
 // `hongsim stand`, stand/quasi_steady_calibration.h). Throws naming `where` if it has none.

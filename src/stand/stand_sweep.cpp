@@ -5,7 +5,7 @@
 #include <string>
 
 #include "physics/rotor_geometry.h"
-#include "sim/blade_flap_model.h"
+#include "sim/model_variant.h"
 #include "sim/model_overlay.h"
 #include "sim/params.h"
 #include "sim/progress.h"

@@ -15,9 +15,10 @@ namespace hongsim::testing_support {
 
 inline std::string source_path(const std::string& rel) { return (std::filesystem::path(HONGSIM_SOURCE_DIR) / rel).string(); }
 
-// Starts HONGSIM_EXECUTABLE with `args` (its stdout to /dev/null if `discard_stdout`); the pid,
-// or -1 if it could not be started.
-inline pid_t spawn_hongsim(const std::vector<std::string>& args, bool discard_stdout) {
+// Starts HONGSIM_EXECUTABLE with `args` (its stdout to /dev/null if `discard_stdout`, its
+// stderr into `stderr_file` if given); the pid, or -1 if it could not be started.
+inline pid_t spawn_hongsim(const std::vector<std::string>& args, bool discard_stdout,
+                           const std::filesystem::path& stderr_file = {}) {
   std::vector<std::string> a = {HONGSIM_EXECUTABLE};
   a.insert(a.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -26,6 +27,7 @@ inline pid_t spawn_hongsim(const std::vector<std::string>& args, bool discard_st
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   if (discard_stdout) posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  if (!stderr_file.empty()) posix_spawn_file_actions_addopen(&fa, 2, stderr_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = -1;
   if (posix_spawn(&pid, HONGSIM_EXECUTABLE, &fa, nullptr, argv.data(), environ) != 0) pid = -1;
   posix_spawn_file_actions_destroy(&fa);

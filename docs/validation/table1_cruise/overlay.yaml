@@ -1,5 +1,5 @@
 # hongsim gap --metrics table1_cruise.yaml: verdict unexplained
-# propwash.jet_lift_factor = 0.7169 +- 0.19
+# com_offset.offset_B_m[2] = 0.025 +- 0.02
 effects:
-  propwash:
-    jet_lift_factor: 0.71694965564746005
+  com_offset:
+    offset_B_m: [-0.002, 0, 0.025000000000000001]
