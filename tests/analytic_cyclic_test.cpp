@@ -10,10 +10,12 @@
 #include <vector>
 
 #include "physics/rotor_geometry.h"
+#include "sim/blade_flap_model.h"
 #include "sim/model.h"
 #include "sim/params.h"
 #include "stand/analytic_cyclic.h"
 #include "stand/rotor_design.h"
+#include "stand/rotor_modes.h"
 #include "stand/stand_rig.h"
 
 namespace hongsim {
@@ -74,6 +76,53 @@ TEST(AnalyticCyclic, MatchesTheStandsKaAndGamma0OverRotorDesigns) {
     EXPECT_NEAR(a.k_a_n_m, sim.k_a, 0.15 * sim.k_a) << c.name;
     EXPECT_NEAR(std::remainder(a.gamma0_deg - sim.gamma0_deg, 360.0), 0.0, 10.0) << c.name;
   }
+}
+
+// Flap-compliant blades (issue 13 §4, physics/blade_flap.h) in both models: the analytic
+// rotor's flap hinges against the MuJoCo stand's generated flap joints, at the same small
+// amplitude. Measured (friction off): 50 N m/rad 5.28 / 5.53 N m, 52.6 / 54.9 deg; 100 N m/rad
+// 5.19 / 5.71, 50.4 / 55.6. At 3000 N m/rad the analytic flap rotor is the rigid one, and its
+// flap modes sit where stand/rotor_modes.h's linearization of the MuJoCo model puts them.
+ModelPtr flap_model(double stiffness) {
+  ModelPtr m = load_blade_flap_model(bundled_model("test_stand.xml"));
+  set_param(m.get(), "blade_flap.stiffness_nm_rad", {stiffness});
+  set_param(m.get(), "blade_hinge.frictionloss_nm", {0});
+  return m;
+}
+
+TEST(AnalyticCyclic, FlapCompliantBladesMatchTheStandAtSmallAmplitude) {
+  for (double stiffness : {50.0, 100.0}) {
+    const AnalyticCyclic a = analytic_cyclic(flap_model(stiffness).get(), 0.56);
+    const StandCyclic sim = stand_cyclic(flap_model(stiffness), 0.56);
+    ASSERT_TRUE(a.flap);
+    std::printf("[analytic cyclic] flap %5.0f N m/rad: K_a %6.3f / %6.3f N m, gamma0 %6.1f / %6.1f deg, flap modes %.3f / %.3f /rev\n",
+                stiffness, a.k_a_n_m, sim.k_a, a.gamma0_deg, sim.gamma0_deg, a.flap_collective.per_rev, a.flap_differential.per_rev);
+    EXPECT_NEAR(a.k_a_n_m, sim.k_a, 0.15 * sim.k_a) << stiffness;
+    EXPECT_NEAR(std::remainder(a.gamma0_deg - sim.gamma0_deg, 360.0), 0.0, 10.0) << stiffness;
+  }
+  const AnalyticCyclic stiff = analytic_cyclic(flap_model(3000).get(), 0.56);
+  ModelPtr rigid_model = load_model(bundled_model("test_stand.xml"));
+  set_param(rigid_model.get(), "blade_hinge.frictionloss_nm", {0});
+  const AnalyticCyclic rigid = analytic_cyclic(rigid_model.get(), 0.56);
+  EXPECT_NEAR(stiff.k_a_n_m, rigid.k_a_n_m, 0.005 * rigid.k_a_n_m);
+  EXPECT_NEAR(stiff.gamma0_deg, rigid.gamma0_deg, 0.5);
+}
+
+TEST(AnalyticCyclic, FlapModesAreWhereTheMujocoLinearizationPutsThem) {
+  const AnalyticCyclic a = analytic_cyclic(flap_model(50).get(), 0.56);
+  RotorModesOptions o;
+  o.hinge_friction = false;
+  const RotorModes sim = rotor_modes(flap_model(50), 0.56, 0, o);
+  int flap_modes = 0;
+  for (const RotorMode& m : sim.modes) {
+    if (m.name.rfind("flap", 0) != 0) continue;
+    ++flap_modes;
+    std::printf("[analytic cyclic] MuJoCo %s %.3f /rev (damping %.3f); analytic %.3f / %.3f (%.3f / %.3f)\n", m.name.c_str(), m.per_rev,
+                m.damping_ratio, a.flap_collective.per_rev, a.flap_differential.per_rev, a.flap_collective.damping_ratio,
+                a.flap_differential.damping_ratio);
+    EXPECT_NEAR(m.per_rev, a.flap_collective.per_rev, 0.03 * a.flap_collective.per_rev) << m.name;
+  }
+  EXPECT_GE(flap_modes, 1);
 }
 
 }  // namespace

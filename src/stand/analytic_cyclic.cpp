@@ -43,6 +43,8 @@ struct Strip {
   // Per blade at qpos0, rotor frame: its origin, its axes (span x, chord y, normal z), hinge.
   Eigen::Vector3d origin[kBlades], hinge[kBlades], axis[kBlades];
   Eigen::Matrix3d frame[kBlades];
+  // The flap hinge (zero axis for rigid blades): point and axis at qpos0.
+  Eigen::Vector3d flap_point[kBlades], flap_axis[kBlades];
   double spin_sign;
 };
 
@@ -70,6 +72,8 @@ Strip strip_from_model(const mjModel* m, const RotorRef& rotor, const AnalyticRo
     st.origin[i] = Eigen::Vector3d(m->body_pos + 3 * b);
     st.hinge[i] = mech.blades[i].hinge_H;
     st.axis[i] = mech.blades[i].axis_H;
+    st.flap_point[i] = mech.blades[i].flap ? mech.blades[i].flap_point_H : mech.blades[i].hinge_H;
+    st.flap_axis[i] = mech.blades[i].flap_axis_H;  // zero for rigid blades
   }
   return st;
 }
@@ -80,24 +84,29 @@ double prandtl(double x, double lambda) {
   return (2 / M_PI) * std::acos(std::exp(-f));
 }
 
-// The state the strip loads depend on: hinge angles and rates, the hub's rate about z (signed),
-// the first-harmonic inflow gradient in the hub frame, the uniform induced velocity.
+// The state the strip loads depend on: hinge angles and rates (lead-lag b, flap f), the hub's
+// rate about z (signed), the first-harmonic inflow gradient in the hub frame, the uniform
+// induced velocity.
 struct AeroState {
-  double b[kBlades] = {0, 0}, bd[kBlades] = {0, 0};
+  double b[kBlades] = {0, 0}, bd[kBlades] = {0, 0}, f[kBlades] = {0, 0}, fd[kBlades] = {0, 0};
   double spin_z = 0;
   double w[2] = {0, 0};
   double v0 = 0;
 };
-// Loads on the rotor: generalized forces (about z on the whole rotor; about each hinge), the
-// moment about the rotor frame's origin, the thrust and its first moment (hub frame).
+// Loads on the rotor: generalized forces (about z on the whole rotor; about each lead-lag and
+// flap hinge), the moment about the rotor frame's origin, the thrust and its first moment (hub
+// frame).
 struct AeroLoads {
-  double torque_z = 0, hinge[kBlades] = {0, 0};
+  double torque_z = 0, hinge[kBlades] = {0, 0}, flap[kBlades] = {0, 0};
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
   double thrust = 0;
   Eigen::Vector2d moment1 = Eigen::Vector2d::Zero();
+  // Rows: the generalized forces on (phi, b1, b2, f1, f2), then kOutputRow...: moment x, y,
+  // first moment x, y, thrust, moment z.
+  static constexpr int kOutputRow = 5;
   Eigen::VectorXd vector() const {
-    Eigen::VectorXd v(9);
-    v << torque_z, hinge[0], hinge[1], moment.x(), moment.y(), moment1.x(), moment1.y(), thrust, moment.z();
+    Eigen::VectorXd v(11);
+    v << torque_z, hinge[0], hinge[1], flap[0], flap[1], moment.x(), moment.y(), moment1.x(), moment1.y(), thrust, moment.z();
     return v;
   }
 };
@@ -106,14 +115,18 @@ AeroLoads strip_loads(const Strip& st, const AeroState& x, double tip_lambda) {
   AeroLoads out;
   const double s = st.spin_sign;
   for (int i = 0; i < kBlades; ++i) {
+    // Turned by the lead-lag hinge, then by the flap hinge about its turned axis.
     const Eigen::Matrix3d Rb = Eigen::AngleAxisd(x.b[i], st.axis[i]).toRotationMatrix();
-    const Eigen::Matrix3d B = Rb * st.frame[i];
-    const Eigen::Vector3d ex = B.col(0), ey = B.col(1), ez = B.col(2);
     const Eigen::Vector3d& h = st.hinge[i];
-    const Eigen::Vector3d origin = h + Rb * (st.origin[i] - h);
+    const Eigen::Vector3d o = h + Rb * (st.flap_point[i] - h), e_flap = Rb * st.flap_axis[i];
+    const Eigen::Matrix3d R = (x.f[i] != 0 ? Eigen::AngleAxisd(x.f[i], e_flap).toRotationMatrix() : Eigen::Matrix3d::Identity()) * Rb;
+    const Eigen::Matrix3d B = R * st.frame[i];
+    const Eigen::Vector3d ex = B.col(0), ey = B.col(1), ez = B.col(2);
+    const Eigen::Vector3d origin = o + R * (st.origin[i] - st.flap_point[i]);
     for (const auto& el : st.elements) {
       const Eigen::Vector3d p = origin + el.s * ex;
-      const Eigen::Vector3d v = x.spin_z * kZ.cross(p) + x.bd[i] * st.axis[i].cross(p - h);
+      const Eigen::Vector3d v =
+          x.spin_z * kZ.cross(p) + x.bd[i] * st.axis[i].cross(p - h) + x.fd[i] * e_flap.cross(p - o);
       const double v_ind = x.v0 + (el.r / st.radius) * (x.w[0] * ex.x() + x.w[1] * ex.y());
       const Eigen::Vector3d u = -v - v_ind * kZ;
       const double ut = -s * u.dot(ey), up = -u.dot(ez);
@@ -126,6 +139,7 @@ AeroLoads strip_loads(const Strip& st, const AeroState& x, double tip_lambda) {
       const Eigen::Vector3d F = q * (cl * ut * ut - cdr * up * ut) * ez - s * q * (cl * up * ut + cdr * ut * ut) * ey;
       out.torque_z += F.dot(kZ.cross(p));
       out.hinge[i] += F.dot(st.axis[i].cross(p - h));
+      out.flap[i] += F.dot(e_flap.cross(p - o));
       out.moment += p.cross(F);
       const double dT = F.dot(kZ);
       out.thrust += dT;
@@ -170,93 +184,96 @@ AnalyticCyclic analytic_cyclic(const mjModel* m, double throttle, const Analytic
                       interpolate(param_vector(m, "battery.ocv_soc"), param_vector(m, "battery.ocv_cell_v"), param(m, "battery.initial_soc"));
   const double r_eff = R + u0 * u0 * r_pack;
 
-  // Steady state: speed (motor torque = air torque), hinge equilibrium, momentum inflow.
+  // Steady state: speed (motor torque = air torque), hinge equilibrium, momentum inflow. The
+  // coordinates q = (phi, b1, b2[, f1, f2]) (stand/analytic_rotor.h).
+  const int n = analytic_coordinates(mech), nb = n - 1;
   AnalyticCyclic out{};
   out.throttle = throttle;
-  double omega = 400, v0 = inflow ? 5.0 : 0.0, b[kBlades] = {0, 0};
+  out.flap = n == 5;
+  double omega = 400, v0 = inflow ? 5.0 : 0.0;
+  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(n);
   AeroLoads steady;
   auto tip_lambda = [&](double w) { return v0 / std::max(w * st.radius, 1.0); };
-  for (int it = 0; it < 200; ++it) {
+  auto aero_state = [&](const Eigen::VectorXd& q) {
     AeroState x;
-    x.b[0] = b[0];
-    x.b[1] = b[1];
+    for (int k = 0; k < kBlades; ++k) {
+      x.b[k] = q[1 + k];
+      if (n == 5) x.f[k] = q[3 + k];
+    }
     x.spin_z = s * omega;
     x.v0 = v0;
-    steady = aero ? strip_loads(st, x, tip_lambda(omega)) : AeroLoads{};
+    return x;
+  };
+  for (int it = 0; it < 200; ++it) {
+    steady = aero ? strip_loads(st, aero_state(q0), tip_lambda(omega)) : AeroLoads{};
     const double i = (u0 * v_oc - k_e * omega) / r_eff;
     const double q_motor = k_e * (i - i_noload), q_air = -s * steady.torque_z;  // drive direction
     const double slope = k_e * k_e / r_eff + 2 * std::max(q_air, 0.0) / omega;
     const double step = (q_motor - q_air) / slope;
     omega = std::max(omega + step, 1.0);
     if (inflow) v0 = 0.5 * v0 + 0.5 * std::sqrt(std::max(steady.thrust, 0.0) / (2 * st.rho * M_PI * st.radius * st.radius));
-    double db_max = 0;
-    for (int k = 0; k < kBlades; ++k) {
-      const BladeTerms t = blade_terms(mech.blades[k], b[k]);
-      const double g = 0.5 * omega * omega * t.dj_z + steady.hinge[k];
-      const double db = -g / (0.5 * omega * omega * t.ddj_z);
-      b[k] += db;
-      db_max = std::max(db_max, std::fabs(db));
-    }
-    if (std::fabs(step) < 1e-9 * omega && db_max < 1e-12 && it > 20) break;
+    // Hinges: centrifugal (and spring) moment + the air's = 0, Newton on the mechanics' stiffness.
+    const AnalyticLinearMechanics lm = analytic_linear_mechanics(mech, q0, s * omega);
+    const Eigen::VectorXd g = lm.centrifugal.tail(nb) + steady.vector().segment(1, nb);
+    const Eigen::VectorXd dq = lm.K.bottomRightCorner(nb, nb).ldlt().solve(g);
+    q0.tail(nb) += dq;
+    if (std::fabs(step) < 1e-9 * omega && dq.cwiseAbs().maxCoeff() < 1e-12 && it > 20) break;
   }
   out.omega_rad_s = omega;
   out.thrust_n = steady.thrust;
   out.shaft_torque_n_m = steady.torque_z;
   out.induced_m_s = v0;
-  out.equilibrium_angle_rad[0] = b[0];
-  out.equilibrium_angle_rad[1] = b[1];
-
-  // Mechanics about the steady state, q = (hub angle about z, b1, b2).
-  BladeTerms t[kBlades];
-  for (int k = 0; k < kBlades; ++k) t[k] = blade_terms(mech.blades[k], b[k]);
-  Eigen::Matrix3d M = Eigen::Matrix3d::Zero(), D = Eigen::Matrix3d::Zero(), K = Eigen::Matrix3d::Zero();
-  M(0, 0) = mech.hub_inertia + t[0].j_z + t[1].j_z;
   for (int k = 0; k < kBlades; ++k) {
-    M(0, 1 + k) = M(1 + k, 0) = t[k].coupling;
-    M(1 + k, 1 + k) = t[k].hinge_inertia;
-    D(1 + k, 1 + k) = mech.blades[k].damping;
-    // A hinge held off J_z' = 0 by the air: a speed change moves its centrifugal moment, and its
-    // swing changes the rotor's inertia about the shaft (gyroscopic pair).
-    D(0, 1 + k) = s * omega * t[k].dj_z;
-    D(1 + k, 0) = -s * omega * t[k].dj_z;
-    K(1 + k, 1 + k) = -0.5 * omega * omega * t[k].ddj_z;
+    out.equilibrium_angle_rad[k] = q0[1 + k];
+    out.flap_angle_rad[k] = n == 5 ? q0[3 + k] : 0.0;
   }
 
-  // The strip loads' derivatives: columns b1, b2, b1', b2', hub rate, w_x, w_y.
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(9, 7);
+  // Mechanics about the steady state.
+  const AnalyticLinearMechanics lm = analytic_linear_mechanics(mech, q0, s * omega);
+  const Eigen::MatrixXd& M = lm.M;
+
+  // The strip loads' derivatives: columns the blade coordinates, their rates, the hub rate, w_x, w_y.
+  const int c_rate = nb, c_hub = 2 * nb, c_w = 2 * nb + 1, n_cols = 2 * nb + 3;
+  const int kOut = AeroLoads::kOutputRow;
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(11, n_cols);
   if (aero) {
-    const double steps[7] = {1e-5, 1e-5, 1e-3, 1e-3, 1e-3, 1e-4, 1e-4};
-    for (int c = 0; c < 7; ++c) {
-      AeroState lo, hi;
-      for (AeroState* x : {&lo, &hi}) {
-        x->b[0] = b[0];
-        x->b[1] = b[1];
-        x->spin_z = s * omega;
-        x->v0 = v0;
-      }
+    for (int c = 0; c < n_cols; ++c) {
+      const double step = c < c_rate ? 1e-5 : c < c_w ? 1e-3 : 1e-4;
+      AeroState lo = aero_state(q0), hi = lo;
       auto nudge = [&](AeroState& x, double d) {
-        if (c < 2) x.b[c] += d;
-        else if (c < 4) x.bd[c - 2] += d;
-        else if (c == 4) x.spin_z += d;
-        else x.w[c - 5] += d;
+        if (c < c_rate) (c < 2 ? x.b[c] : x.f[c - 2]) += d;
+        else if (c < c_hub) (c - c_rate < 2 ? x.bd[c - c_rate] : x.fd[c - c_rate - 2]) += d;
+        else if (c == c_hub) x.spin_z += d;
+        else x.w[c - c_w] += d;
       };
-      nudge(lo, -steps[c]);
-      nudge(hi, steps[c]);
-      J.col(c) = (strip_loads(st, hi, tip_lambda(omega)).vector() - strip_loads(st, lo, tip_lambda(omega)).vector()) / (2 * steps[c]);
+      nudge(lo, -step);
+      nudge(hi, step);
+      J.col(c) = (strip_loads(st, hi, tip_lambda(omega)).vector() - strip_loads(st, lo, tip_lambda(omega)).vector()) / (2 * step);
     }
   }
-  // Generalized forces (rows 0-2) on q, q'.
-  Eigen::Matrix3d Ka = Eigen::Matrix3d::Zero(), Da = Eigen::Matrix3d::Zero();
-  Ka.block(0, 1, 3, 2) = J.block(0, 0, 3, 2);
-  Da.block(0, 1, 3, 2) = J.block(0, 2, 3, 2);
-  Da.col(0) = J.block(0, 4, 3, 1);
-  const Eigen::Matrix3d K_tot = K - Ka, D_air = D - Da;
+  // Generalized forces (rows 0..n-1) on q, q'.
+  Eigen::MatrixXd Ka = Eigen::MatrixXd::Zero(n, n), Da = Eigen::MatrixXd::Zero(n, n);
+  Ka.block(0, 1, n, nb) = J.block(0, 0, n, nb);
+  Da.block(0, 1, n, nb) = J.block(0, c_rate, n, nb);
+  Da.col(0) = J.block(0, c_hub, n, 1);
+  const Eigen::MatrixXd K_tot = lm.K - Ka, D_air = lm.D - Da;
 
-  // Modes with the motor as a quasi-static damper on the hub (its L/R is 0.25 ms).
+  // Modes with the motor as a quasi-static damper on the hub (its L/R is 0.25 ms). A flap
+  // mode is collective when both tips rise together along the shaft.
   {
-    Eigen::Matrix3d Dq = D_air;
+    Eigen::MatrixXd Dq = D_air;
     Dq(0, 0) += k_e * k_e / r_eff;
-    lag_modes_of(M, Dq, K_tot, omega, t[0].coupling, t[1].coupling, out.collective, out.differential);
+    double rise[kBlades] = {0, 0};
+    if (n == 5)
+      for (int k = 0; k < kBlades; ++k) {
+        const Eigen::Vector3d tip = st.origin[k] + st.radius * st.frame[k].col(0);
+        rise[k] = kZ.dot(mech.blades[k].flap_axis_H.cross(tip - mech.blades[k].flap_point_H));
+      }
+    const AnalyticModes modes = analytic_modes_of(M, Dq, K_tot, omega, M(0, 1), M(0, 2), rise[0], rise[1]);
+    out.collective = modes.collective;
+    out.differential = modes.differential;
+    out.flap_collective = modes.flap_collective;
+    out.flap_differential = modes.flap_differential;
   }
 
   // The 1/rev forcing. The law's throttle cos(theta_est - phi) at phi = 0 and A = 1, theta = s
@@ -275,20 +292,21 @@ AnalyticCyclic analytic_cyclic(const mjModel* m, double throttle, const Analytic
   const double i_steady = (u0 * v_oc - k_e * omega) / r_eff;
   const cd Z = r_eff + i1 * omega * L;
   const cd torque_per_throttle = s * k_e * (v_oc - 2 * u0 * r_pack * i_steady) / Z;
-  Eigen::Matrix3cd H = (-omega * omega) * M.cast<cd>() + (i1 * omega) * D_air.cast<cd>() + K_tot.cast<cd>();
+  Eigen::MatrixXcd H = (-omega * omega) * M.cast<cd>() + (i1 * omega) * D_air.cast<cd>() + K_tot.cast<cd>();
   H(0, 0) += i1 * omega * k_e * k_e / Z;
-  const Eigen::PartialPivLU<Eigen::Matrix3cd> lu(H);
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(H);
 
   // Response to the throttle (U) and to an inflow gradient given as its hub-frame phasors (w_x,
   // w_y): the hinge and hub phasors, the moment and the thrust's first moment (hub-frame phasors).
-  struct Response { Eigen::Vector3cd q; cd moment[2], moment1[2]; };
+  struct Response { Eigen::VectorXcd q; cd moment[2], moment1[2]; };
   auto respond = [&](cd U, const Eigen::Vector2cd& w_H) {
-    Eigen::Vector3cd f = J.block(0, 5, 3, 2).cast<cd>() * w_H;
+    Eigen::VectorXcd f = J.block(0, c_w, n, 2).cast<cd>() * w_H;
     f[0] += torque_per_throttle * U;
-    const Eigen::Vector3cd q = lu.solve(f);
-    const Eigen::VectorXcd y = J.block(3, 0, 4, 2).cast<cd>() * q.tail(2) +
-                               (i1 * omega) * (J.block(3, 2, 4, 2).cast<cd>() * q.tail(2) + J.block(3, 4, 4, 1).cast<cd>() * q[0]) +
-                               J.block(3, 5, 4, 2).cast<cd>() * w_H;
+    const Eigen::VectorXcd q = lu.solve(f);
+    const Eigen::VectorXcd y =
+        J.block(kOut, 0, 4, nb).cast<cd>() * q.tail(nb) +
+        (i1 * omega) * (J.block(kOut, c_rate, 4, nb).cast<cd>() * q.tail(nb) + J.block(kOut, c_hub, 4, 1).cast<cd>() * q[0]) +
+        J.block(kOut, c_w, 4, 2).cast<cd>() * w_H;
     return Response{q, {y[0], y[1]}, {y[2], y[3]}};
   };
   // The first-harmonic inflow (Pitt-Peters in hover, gap/induced_inflow.h) answers the first
@@ -320,6 +338,10 @@ AnalyticCyclic analytic_cyclic(const mjModel* m, double throttle, const Analytic
   auto on_theta = [s](cd x) { return s > 0 ? x : std::conj(x); };
   out.hinge_response_rad[0] = on_theta(full.q[1]);
   out.hinge_response_rad[1] = on_theta(full.q[2]);
+  if (n == 5) {
+    out.flap_response_rad[0] = on_theta(full.q[3]);
+    out.flap_response_rad[1] = on_theta(full.q[4]);
+  }
   out.hub_speed_response_rad_s = on_theta(i1 * omega * s * full.q[0]);
   out.k_a_n_m = moment.norm();
   // The stand's convention (stand_rig.cpp): the thrust excess sits at atan2(M_x, -M_y), and

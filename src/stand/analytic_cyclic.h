@@ -1,9 +1,10 @@
 #pragma once
 // The analytic rotor's answer to the cyclic throttle law (issue 13 §2; derivation in
 // docs/hinge_dynamics.md §2): K_a and gamma0 in closed form, from equations of its own.
-//   - mechanics: the Lagrangian of stand/analytic_rotor.h (hub and two rigid blades on skewed,
-//     offset hinges, centrifugal stiffness), linearized about the equilibrium with the air's
-//     hinge moment, including the Coriolis coupling of a hinge deflected from J_z' = 0;
+//   - mechanics: the Lagrangian of stand/analytic_rotor.h (hub and two blades on skewed,
+//     offset hinges, centrifugal stiffness; with blade_flap, a spring flap hinge on each blade),
+//     linearized about the equilibrium with the air's hinge moments, including the Coriolis
+//     couplings of a hinge deflected from J_z' = 0 and between lag and flap;
 //   - aerodynamics: quasi-steady strip theory in the small-angle form (Johnson, Helicopter
 //     Theory, ch. 2 and 5; Leishman, Principles of Helicopter Aerodynamics, ch. 3): per element
 //     alpha = theta - U_P/U_T, |U| = U_T, the section's polar (physics/airfoil_polar.h: its
@@ -36,14 +37,17 @@ struct AnalyticCyclic {
   double throttle;
   double omega_rad_s;               // steady speed, drive direction
   double thrust_n, shaft_torque_n_m, induced_m_s;
+  bool flap = false;                // the blades have flap hinges (physics/blade_flap.h)
   double equilibrium_angle_rad[2];  // hinge angles at the steady state (air and centrifugal)
+  double flap_angle_rad[2];         // flap angles there (coning; 0 for rigid blades)
   double k_a_n_m;                   // |revolution-averaged in-plane moment| per unit A
   double gamma0_deg;                // its lag behind the command, in the spin direction
   // 1/rev responses per unit A as phasors on e^{i theta} (theta the rotor angle, so the law's
   // throttle is Re e^{i theta} at phi = 0): the hinges and the hub's speed (drive direction).
-  std::complex<double> hinge_response_rad[2], hub_speed_response_rad_s;
+  std::complex<double> hinge_response_rad[2], hub_speed_response_rad_s, flap_response_rad[2];
   double moment_without_inflow_feedback_n_m;  // K_a with the first-harmonic inflow held at 0
   AnalyticLagMode collective, differential;  // with the air and the motor (quasi-static)
+  AnalyticLagMode flap_collective, flap_differential;  // with flap hinges (else zero)
 };
 
 // At throttle C on the stand model (one rotor, axial flow, no cyclic in the steady state).

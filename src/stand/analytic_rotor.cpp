@@ -1,12 +1,15 @@
 #include "stand/analytic_rotor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <stdexcept>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include "physics/blade_flap.h"
 #include "sim/params.h"
 
 namespace hongsim {
@@ -67,6 +70,108 @@ AnalyticRotor analytic_rotor_from_model(const mjModel* m, const RotorRef& rotor)
     // integral r r^T dm about the centre of mass is tr(I)/2 - I; shifted to the hinge point.
     blade.second_moment_H = 0.5 * I_cm.trace() * Eigen::Matrix3d::Identity() - I_cm + blade.mass * c * c.transpose();
     blade.damping = m->dof_damping[ref.hinge_dof];
+    const int flap = blade_flap_joint(m, rotor.index, i);
+    if (flap >= 0) {
+      blade.flap = true;
+      blade.flap_point_H = p_HB + R_HB * Eigen::Vector3d(m->jnt_pos + 3 * flap);
+      blade.flap_axis_H = (R_HB * Eigen::Vector3d(m->jnt_axis + 3 * flap)).normalized();
+      blade.flap_stiffness = param(m, "blade_flap.stiffness_nm_rad");
+      blade.flap_damping = param(m, "blade_flap.damping_nms_rad");
+    }
+  }
+  if (out.blades[0].flap != out.blades[1].flap) throw std::runtime_error("analytic rotor: one blade flaps, the other not");
+  return out;
+}
+
+int analytic_coordinates(const AnalyticRotor& rotor) { return rotor.blades[0].flap ? 5 : 3; }
+
+namespace {
+
+// The blades' share of the mass matrix (the hub's inertia is a constant, kept out of the finite
+// differences so a heavy hub does not drown the blades' terms in round-off).
+Eigen::MatrixXd blades_mass_matrix(const AnalyticRotor& rotor, const Eigen::VectorXd& q) {
+  const int n = analytic_coordinates(rotor);
+  if (q.size() != n) throw std::runtime_error("analytic mass matrix: wrong number of coordinates");
+  const Eigen::Vector3d& z = kSpinAxis_H;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
+  for (int k = 0; k < 2; ++k) {
+    const AnalyticBlade& b = rotor.blades[k];
+    const Eigen::Vector3d& h = b.hinge_H;
+    const Eigen::Vector3d& n_lag = b.axis_H;
+    // Moments about the flap point (the hinge point without flap), at qpos0.
+    const Eigen::Vector3d o = b.flap ? b.flap_point_H : h, d = o - h;
+    const Eigen::Vector3d S1_o = b.first_moment_H - b.mass * d;
+    const Eigen::Matrix3d S2_o = b.second_moment_H - b.first_moment_H * d.transpose() - d * b.first_moment_H.transpose() +
+                                 b.mass * d * d.transpose();
+    const Eigen::Matrix3d I_o = S2_o.trace() * Eigen::Matrix3d::Identity() - S2_o;
+    // Turned by the lead-lag hinge, then by the flap hinge about its turned axis.
+    const Eigen::Matrix3d R_lag = Eigen::AngleAxisd(q[1 + k], n_lag).toRotationMatrix();
+    const Eigen::Vector3d P = h + R_lag * d, e_flap = R_lag * b.flap_axis_H;
+    const Eigen::Matrix3d R = (b.flap ? Eigen::AngleAxisd(q[3 + k], e_flap).toRotationMatrix() : Eigen::Matrix3d::Identity()) * R_lag;
+    const Eigen::Vector3d S1 = R * S1_o;
+    const Eigen::Matrix3d I_P = R * I_o * R.transpose();
+    // Velocity of P and angular velocity, per generalized rate (phi', b', f').
+    const int m = b.flap ? 3 : 2;
+    Eigen::Matrix3Xd V = Eigen::Matrix3Xd::Zero(3, m), W = Eigen::Matrix3Xd::Zero(3, m);
+    V.col(0) = z.cross(P);
+    V.col(1) = n_lag.cross(P - h);
+    W.col(0) = z;
+    W.col(1) = n_lag;
+    if (b.flap) W.col(2) = e_flap;
+    // T = 1/2 m |V u|^2 + (W u).(S1 x V u) + 1/2 (W u)' I_P (W u).
+    const Eigen::MatrixXd X = W.transpose() * cross_matrix(S1) * V;
+    const Eigen::MatrixXd Mk = b.mass * V.transpose() * V + X + X.transpose() + W.transpose() * I_P * W;
+    const int idx[3] = {0, 1 + k, 3 + k};
+    for (int r = 0; r < m; ++r)
+      for (int c = 0; c < m; ++c) M(idx[r], idx[c]) += Mk(r, c);
+  }
+  return M;
+}
+
+}  // namespace
+
+Eigen::MatrixXd analytic_mass_matrix(const AnalyticRotor& rotor, const Eigen::VectorXd& q) {
+  Eigen::MatrixXd M = blades_mass_matrix(rotor, q);
+  M(0, 0) += rotor.hub_inertia;
+  return M;
+}
+
+AnalyticLinearMechanics analytic_linear_mechanics(const AnalyticRotor& rotor, const Eigen::VectorXd& q0, double spin) {
+  const int n = analytic_coordinates(rotor);
+  AnalyticLinearMechanics out;
+  out.M = analytic_mass_matrix(rotor, q0);
+  // First derivatives of M's column 0 (hub row/column) and the Hessian of M_00, in the blade
+  // coordinates (nothing depends on phi).
+  const double h1 = 1e-6, h2 = 1e-4;
+  std::vector<Eigen::VectorXd> dcol(n, Eigen::VectorXd::Zero(n));
+  auto m_at = [&](int i, double di, int j, double dj) {
+    Eigen::VectorXd q = q0;
+    if (i > 0) q[i] += di;
+    if (j > 0) q[j] += dj;
+    return blades_mass_matrix(rotor, q);
+  };
+  for (int i = 1; i < n; ++i) dcol[i] = (m_at(i, h1, 0, 0).col(0) - m_at(i, -h1, 0, 0).col(0)) / (2 * h1);
+  Eigen::MatrixXd hess = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 1; i < n; ++i)
+    for (int j = i; j < n; ++j) {
+      const double v = (m_at(i, h2, j, h2)(0, 0) - m_at(i, h2, j, -h2)(0, 0) - m_at(i, -h2, j, h2)(0, 0) +
+                        m_at(i, -h2, j, -h2)(0, 0)) / (4 * h2 * h2);
+      hess(i, j) = hess(j, i) = v;
+    }
+  out.D = Eigen::MatrixXd::Zero(n, n);
+  out.K = -0.5 * spin * spin * hess;
+  out.centrifugal = Eigen::VectorXd::Zero(n);
+  for (int i = 0; i < n; ++i) {
+    out.centrifugal[i] = 0.5 * spin * spin * dcol[i][0];
+    for (int l = 0; l < n; ++l) out.D(i, l) = spin * (dcol[l][i] - dcol[i][l]);
+  }
+  out.D(0, 0) += rotor.hub_damping;
+  for (int k = 0; k < 2; ++k) {
+    out.D(1 + k, 1 + k) += rotor.blades[k].damping;
+    if (!rotor.blades[k].flap) continue;
+    out.D(3 + k, 3 + k) += rotor.blades[k].flap_damping;
+    out.K(3 + k, 3 + k) += rotor.blades[k].flap_stiffness;
+    out.centrifugal[3 + k] -= rotor.blades[k].flap_stiffness * q0[3 + k];
   }
   return out;
 }
@@ -98,27 +203,52 @@ BladeTerms blade_terms(const AnalyticBlade& b, double angle) {
   return t;
 }
 
-void lag_modes_of(const Eigen::Matrix3d& M, const Eigen::Matrix3d& D, const Eigen::Matrix3d& K, double omega,
-                  double coupling1, double coupling2, AnalyticLagMode& collective, AnalyticLagMode& differential) {
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(6, 6);
-  A.topRightCorner(3, 3).setIdentity();
-  const Eigen::Matrix3d Minv = M.inverse();
-  A.bottomLeftCorner(3, 3) = -Minv * K;
-  A.bottomRightCorner(3, 3) = -Minv * D;
+AnalyticModes analytic_modes_of(const Eigen::MatrixXd& M, const Eigen::MatrixXd& D, const Eigen::MatrixXd& K, double omega,
+                                double coupling1, double coupling2, double tip_rise1, double tip_rise2) {
+  const int n = static_cast<int>(M.rows());
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  A.topRightCorner(n, n).setIdentity();
+  const Eigen::MatrixXd Minv = M.inverse();
+  A.bottomLeftCorner(n, n) = -Minv * K;
+  A.bottomRightCorner(n, n) = -Minv * D;
   Eigen::EigenSolver<Eigen::MatrixXd> eig(A);
   // Collective: the blades move along the hub-coupling vector (C_1, C_2), so they turn the hub;
   // differential: across it, the hub still. (By the shape, not the hub's share, which a heavy
   // hub makes vanish for both.)
   const Eigen::Vector2d c(coupling1, coupling2);
   const Eigen::Vector2d along = c.norm() > 0 ? Eigen::Vector2d(c.normalized()) : Eigen::Vector2d(M_SQRT1_2, M_SQRT1_2);
-  for (int k = 0; k < 6; ++k) {
+  AnalyticModes out;
+  // Flap modes: a 2-bladed rotor's coning and differential flap sit at nearly one frequency,
+  // where an eigensolver may return any mix of the two, so the pair is named together: the
+  // more collective of the two is the collective one.
+  struct FlapCandidate { AnalyticLagMode mode; double collective_share; };
+  std::vector<FlapCandidate> flaps;
+  for (int k = 0; k < 2 * n; ++k) {
     const std::complex<double> l = eig.eigenvalues()[k];
     if (l.imag() <= 0) continue;
     const Eigen::VectorXcd v = eig.eigenvectors().col(k);
     const AnalyticLagMode mode{l.imag() / omega, -l.real() / std::abs(l)};
-    const std::complex<double> on = along[0] * v[1] + along[1] * v[2], off = -along[1] * v[1] + along[0] * v[2];
-    (std::abs(on) >= std::abs(off) ? collective : differential) = mode;
+    const double lag_energy = M(1, 1) * std::norm(v[1]) + M(2, 2) * std::norm(v[2]);
+    const double flap_energy = n == 5 ? M(3, 3) * std::norm(v[3]) + M(4, 4) * std::norm(v[4]) : 0.0;
+    if (flap_energy > lag_energy) {
+      const double same = std::abs(tip_rise1 * v[3] + tip_rise2 * v[4]), opposite = std::abs(tip_rise1 * v[3] - tip_rise2 * v[4]);
+      flaps.push_back({mode, same / std::max(same + opposite, 1e-300)});
+    } else {
+      const std::complex<double> on = along[0] * v[1] + along[1] * v[2], off = -along[1] * v[1] + along[0] * v[2];
+      (std::abs(on) >= std::abs(off) ? out.collective : out.differential) = mode;
+    }
   }
+  std::sort(flaps.begin(), flaps.end(), [](const FlapCandidate& a, const FlapCandidate& b) { return a.collective_share > b.collective_share; });
+  if (!flaps.empty()) (flaps[0].collective_share >= 0.5 || flaps.size() > 1 ? out.flap_collective : out.flap_differential) = flaps[0].mode;
+  if (flaps.size() > 1) out.flap_differential = flaps[1].mode;
+  return out;
+}
+
+void lag_modes_of(const Eigen::Matrix3d& M, const Eigen::Matrix3d& D, const Eigen::Matrix3d& K, double omega,
+                  double coupling1, double coupling2, AnalyticLagMode& collective, AnalyticLagMode& differential) {
+  const AnalyticModes modes = analytic_modes_of(M, D, K, omega, coupling1, coupling2);
+  collective = modes.collective;
+  differential = modes.differential;
 }
 
 AnalyticLagModes analytic_lag_modes(const AnalyticRotor& rotor, double omega) {
