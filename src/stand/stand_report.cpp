@@ -192,7 +192,8 @@ void write_stand_outputs(const StandSweepResult& r, const StandSweepOptions& o,
   md << "\n";
 
   md << "## The analytic model against the stand\n\n"
-        "The independent linear model (docs/hinge_dynamics.md §2: rigid blades on the skewed hinges, small-angle "
+        "The independent linear model (docs/hinge_dynamics.md §2: the blades on the skewed hinges, with their "
+        "flap hinges when the model has them (§4), small-angle "
         "strip theory with Pitt-Peters' first harmonic, the averaged motor) at each throttle. It leaves out the "
         "hinges' dry friction, stall, the stops and the speed's droop with A; the stand's K_a is the slope over "
         "A <= " << fmt(o.linear_max_amplitude, 2) << " with all of them.\n\n"
