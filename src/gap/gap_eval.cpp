@@ -97,6 +97,9 @@ bool flight_lost(const std::filesystem::path& log_csv) {
   return false;
 }
 
+// When the last record of a flight log was taken (s).
+double log_end_s(const std::filesystem::path& log_csv) { return io::read_flight_log(log_csv, {"t"}).column("t").back(); }
+
 double median(std::vector<double> v) {
   if (v.empty()) return NAN;
   std::sort(v.begin(), v.end());
@@ -320,7 +323,15 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
       go.measured = measured;
       go.holdout = holdout;
       (stand ? go.stand_protocol : go.scenario) = scenario_path(c.scenario);
-      if (!stand) go.sets = o.sets;
+      if (!stand) {
+        go.sets = o.sets;
+        // A scenario that stops itself (the transition at its final speed) may end its records
+        // before its duration, the sooner the more the hidden effect helps it along: the
+        // workflow then takes the shorter record's length as the duration.
+        const double end = std::min(log_end_s(measured), log_end_s(holdout));
+        if (end < load_scenario(scenario_path(c.scenario), o.sets).duration_s - 1e-3)
+          go.sets.push_back("duration=" + std::to_string(end));
+      }
       go.model_overlays = {stand ? nominal_stand_path : nominal_flight_path};
       go.entries = o.library_entries;
       go.out_dir = dir / "gap";
