@@ -31,7 +31,7 @@ std::vector<Component> library_components(EffectLibrary& lib, const std::vector<
         throw std::runtime_error(lib.file.string() + ": entry '" + lib.entries[e].name + "': the model has no parameter '" +
                                  p.key + "'");
       const auto v = param_vector(m, p.key);
-      for (int i : p.fitted_components()) out.push_back({e, p.key, p.size() > 1 ? i : -1, p.lo, p.hi, v.at(i), v});
+      for (int i : p.fitted_components()) out.push_back({e, p.key, p.size() > 1 ? i : -1, p.lo, p.hi, v});
     }
   return out;
 }

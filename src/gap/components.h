@@ -17,8 +17,9 @@ struct Component {
   int entry;         // index into the library's entries
   std::string key;   // parameter name
   int index;         // component within the parameter, -1 for a scalar parameter
-  double lo, hi, baseline;
-  std::vector<double> parameter_baseline;  // every component of the parameter, for the overlay
+  double lo, hi;
+  std::vector<double> parameter_baseline;  // the model's values of every component of the parameter
+  double baseline() const { return parameter_baseline.at(index < 0 ? 0 : index); }
   std::string label() const { return key + (index >= 0 ? "[" + std::to_string(index) + "]" : ""); }
 };
 

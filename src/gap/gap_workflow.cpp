@@ -161,15 +161,15 @@ GapResult run_gap(const GapOptions& o) {
     if (scanned[k]) {
       for (int i = 0; i <= kScanPoints; ++i) {
         const double v = c.lo + (c.hi - c.lo) * i / kScanPoints;
-        if (std::fabs(v - c.baseline) > 0.05 * (c.hi - c.lo)) probes.push_back({k, v});
+        if (std::fabs(v - c.baseline()) > 0.05 * (c.hi - c.lo)) probes.push_back({k, v});
       }
     } else {
       // Both sides: a response can be even in the component (a vibration level grows with the
       // centre of mass's distance from the IMU either way), and a one-sided secant then points
       // the wrong way for half the truths (a hidden offset of -0.019 m was not found at all).
-      const double up = c.hi - c.baseline, down = c.baseline - c.lo;
-      if (up > 0.05 * (c.hi - c.lo)) probes.push_back({k, c.baseline + 0.5 * up});
-      if (down > 0.05 * (c.hi - c.lo)) probes.push_back({k, c.baseline - 0.5 * down});
+      const double up = c.hi - c.baseline(), down = c.baseline() - c.lo;
+      if (up > 0.05 * (c.hi - c.lo)) probes.push_back({k, c.baseline() + 0.5 * up});
+      if (down > 0.05 * (c.hi - c.lo)) probes.push_back({k, c.baseline() - 0.5 * down});
     }
   }
 
@@ -317,7 +317,7 @@ GapResult run_gap(const GapOptions& o) {
     const int j = chosen_probe[pr.k];
     auto key = [&](std::size_t q) {  // improving probes first, by cost; then by nearness
       const bool improves = probe_cost[q] < ms0;
-      return std::make_pair(improves ? 0 : 1, improves ? probe_cost[q] : std::fabs(probes[q].value - c.baseline));
+      return std::make_pair(improves ? 0 : 1, improves ? probe_cost[q] : std::fabs(probes[q].value - c.baseline()));
     };
     if (j < 0 || key(i) < key(j)) chosen_probe[pr.k] = static_cast<int>(i);
   }
@@ -327,7 +327,7 @@ GapResult run_gap(const GapOptions& o) {
     has_sensitivity[k] = true;
     // The model's sensitivity d y / d theta: r = y_meas - y(theta) ~ r0 - S dtheta, so the
     // least-squares fit of r0 by S gives the parameter change dtheta itself.
-    sp.S.col(k) = stack(rows_where(experiment_residual(ch, y[first_probe + i], y[0]), train), st) / (probes[i].value - comps[k].baseline);
+    sp.S.col(k) = stack(rows_where(experiment_residual(ch, y[first_probe + i], y[0]), train), st) / (probes[i].value - comps[k].baseline());
   }
   sp.groups.assign(lib.entries.size(), {});
   for (int k = 0; k < P; ++k)
@@ -495,7 +495,7 @@ GapResult run_gap(const GapOptions& o) {
       std::vector<double> theta_next = theta_fit, start;
       for (int k : sp.groups[cnd.entry]) {
         const Component& c = comps[k];
-        double s = c.baseline + lin[k];
+        double s = c.baseline() + lin[k];
         // A scanned entry new to the model: the scan has seen the cost, the secant only guesses
         // it. Where the best scan point explains the residual better than the nominal model, a
         // secant more than one scan spacing from it is not trusted and the fit starts at that
@@ -509,7 +509,7 @@ GapResult run_gap(const GapOptions& o) {
         }
         free.push_back(static_cast<int>(use_next.size()));
         use_next.push_back(k);
-        theta_next.push_back(c.baseline);
+        theta_next.push_back(c.baseline());
         start.push_back(s);
       }
       if (!o.quiet)
@@ -572,7 +572,7 @@ GapResult run_gap(const GapOptions& o) {
   // Confidence: how often the bootstrap keeps each decision of the final model.
   std::vector<Eigen::VectorXd> contribution(lib.entries.size(), Eigen::VectorXd::Zero(r0.size()));
   for (std::size_t j = 0; j < use.size(); ++j)
-    contribution[comps[use[j]].entry] += sp.S.col(use[j]) * (theta_fit[j] - comps[use[j]].baseline);
+    contribution[comps[use[j]].entry] += sp.S.col(use[j]) * (theta_fit[j] - comps[use[j]].baseline());
   sp.r = r_now;
   const std::vector<double> confidence = bootstrap_confidence(sp, chosen, contribution, o.selection);
   const double ms1_nominal_floor = r_now.squaredNorm() / floor_ss;

@@ -156,8 +156,8 @@ GapResult run_metrics_gap(const GapOptions& o) {
           for (int i = 0; i <= kScanPoints; ++i) probes.push_back({ci, j, k.lo + (k.hi - k.lo) * i / kScanPoints});
         } else {
           // A vector entry: a secant half-way to each end (gap/gap_workflow.cpp explains why both).
-          if (k.hi - k.baseline > 0.05 * (k.hi - k.lo)) probes.push_back({ci, j, k.baseline + 0.5 * (k.hi - k.baseline)});
-          if (k.baseline - k.lo > 0.05 * (k.hi - k.lo)) probes.push_back({ci, j, k.baseline - 0.5 * (k.baseline - k.lo)});
+          if (k.hi - k.baseline() > 0.05 * (k.hi - k.lo)) probes.push_back({ci, j, k.baseline() + 0.5 * (k.hi - k.baseline())});
+          if (k.baseline() - k.lo > 0.05 * (k.hi - k.lo)) probes.push_back({ci, j, k.baseline() - 0.5 * (k.baseline() - k.lo)});
         }
       }
     }
@@ -193,7 +193,7 @@ GapResult run_metrics_gap(const GapOptions& o) {
             c.start = {probes[i].value};
           }
         }
-        if (c.start.empty()) c.start = {k.baseline};
+        if (c.start.empty()) c.start = {k.baseline()};
       } else {
         // Secants: z(theta) ~ z_cur - J (theta - baseline); the least-squares step, clipped.
         Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n_train, kc);
@@ -211,7 +211,7 @@ GapResult run_metrics_gap(const GapOptions& o) {
           c.scan.push_back({{"component", k.label()}, {"value", probes[i].value}, {"chi2", zp.squaredNorm()}});
           if (gain > best_gain[j]) {
             best_gain[j] = gain;
-            J.col(j) = (z_cur - zp) / (probes[i].value - k.baseline);
+            J.col(j) = (z_cur - zp) / (probes[i].value - k.baseline());
           }
         }
         const Eigen::VectorXd d = J.completeOrthogonalDecomposition().solve(z_cur);
@@ -219,8 +219,8 @@ GapResult run_metrics_gap(const GapOptions& o) {
         Eigen::VectorXd applied(kc);
         for (int j = 0; j < kc; ++j) {
           const Component& k = comps[c.comps[j]];
-          c.start[j] = std::clamp(k.baseline + d[j], k.lo, k.hi);
-          applied[j] = c.start[j] - k.baseline;
+          c.start[j] = std::clamp(k.baseline() + d[j], k.lo, k.hi);
+          applied[j] = c.start[j] - k.baseline();
         }
         c.chi2_scan = (z_cur - J * applied).squaredNorm();
       }
