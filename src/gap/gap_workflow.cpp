@@ -460,8 +460,15 @@ GapResult run_gap(const GapOptions& o) {
   // Naming starts only where there is something to explain: the whole residual must be
   // significant against the floor (the omnibus test before the stepwise ones), else picking the
   // best of a scan's probes would fit noise.
-  while (p_overall0 < alpha && sp.reference_excess > 0) {
+  // The first step's shares are of the first residual's excess; later steps' of what the
+  // fits so far leave. A second effect a hundred times smaller than the first (a gyro bias
+  // beside a payload: 0.5 % of the first excess, still 1.26x the floor at p = 4e-10) is then
+  // named when it explains its own part of the remainder.
+  const double first_excess = sp.reference_excess;
+  auto excess_now = [&] { return chosen.empty() ? first_excess : r_now.squaredNorm() - floor_ss; };
+  while (p_overall0 < alpha && first_excess > 0 && excess_now() > 0) {
     sp.r = r_now;
+    sp.reference_excess = excess_now();
     const SelectionStep step = next_entry(sp, chosen, o.selection);
     if (step.entry < 0) break;
     // Rivals: entries the linear step ranks nearly as high (kRivalShare of the best's share).
@@ -521,8 +528,8 @@ GapResult run_gap(const GapOptions& o) {
       start = coarse_start(use_next, theta_next, free, start);
       Fitted trial = fit_some(use_next, theta_next, free, start, std::min(o.max_iterations, kStepIterations), st);
       // The linear step only predicts; the simulator decides. An entry whose bounded, nonlinear
-      // fit does not remove min_share of the first residual's excess is refused and not tried again.
-      const double removed = (r_now.squaredNorm() - trial.r.squaredNorm()) / std::max(sp.reference_excess, 1e-300);
+      // fit does not remove min_share of the step's excess is refused and not tried again.
+      const double removed = (r_now.squaredNorm() - trial.r.squaredNorm()) / sp.reference_excess;
       if (!o.quiet) {
         std::fprintf(stderr, "hongsim gap: %s's fit removes %.1f %% of the excess (", lib.entries[cnd.entry].name.c_str(), 100 * removed);
         for (std::size_t j = 0; j < free.size(); ++j)
@@ -569,6 +576,7 @@ GapResult run_gap(const GapOptions& o) {
     }
   }
   sp.groups = all_groups;
+  sp.reference_excess = 0;  // the bootstrap's shares: of each question's own excess, as the steps'
   // Confidence: how often the bootstrap keeps each decision of the final model.
   std::vector<Eigen::VectorXd> contribution(lib.entries.size(), Eigen::VectorXd::Zero(r0.size()));
   for (std::size_t j = 0; j < use.size(); ++j)
