@@ -269,7 +269,8 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
     const auto score_file = dir / "score.json";
     if (std::filesystem::exists(score_file)) {  // resume: keep a finished case, retry a failed one
       nlohmann::json done = nlohmann::json::parse(io::read_file(score_file));
-      if (!done.contains("error")) {
+      // A summary counts a failed case as an error, not as one still to run.
+      if (!done.contains("error") || o.summary_only) {
         scores.push_back(done);
         continue;
       }

@@ -29,10 +29,10 @@ ModelPtr scenario_model(const Scenario& s) {
     const QuasiSteadyRotorParams params = quasi_steady_params_from_stand(io::read_json(stand), stand.string());
     ModelPtr model = load_quasi_steady_model(s.model, params);
     apply_overlays(model.get());
-    if (!wants_wing_chord_variant(model.get())) return model;
+    if (!wants_planform_variant(model.get())) return model;
     const mjModel* asked = model.get();
     ModelPtr variant = load_quasi_steady_model(s.model, params, kQuasiSteadyTimestep_s, [&](mjcf::Document& doc) {
-      set_wing_chord(doc, asked, s.model.string() + ": wing_chord model: ");
+      set_planform(doc, asked, s.model.string() + ": ");
     });
     apply_overlays(variant.get());
     return variant;

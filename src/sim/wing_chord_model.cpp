@@ -78,4 +78,54 @@ void set_wing_chord(mjcf::Document& doc, const mjModel* m, const std::string& wh
   }
 }
 
+double geometric_elevon_chord(const mjModel* m) {
+  const int g = mj_name2id(m, mjOBJ_GEOM, "elevon1_geom");
+  return g < 0 ? std::numeric_limits<double>::quiet_NaN() : 2 * m->geom_size[3 * g + 2];
+}
+
+bool wants_elevon_chord_variant(const mjModel* m) {
+  const double geom = geometric_elevon_chord(m);
+  return !std::isnan(geom) && has_param(m, "wing_aero.elevon.chord") &&
+         std::fabs(param(m, "wing_aero.elevon.chord") - geom) > 1e-9;
+}
+
+void set_elevon_chord(mjcf::Document& doc, const mjModel* m, const std::string& where) {
+  const double chord = param(m, "wing_aero.elevon.chord"), old_chord = geometric_elevon_chord(m);
+  if (std::isnan(old_chord)) throw std::runtime_error(where + "the model has no elevon1_geom");
+  double moment = 0;  // first moment of mass along z that moved or was removed
+  for (int i = 1; i <= 2; ++i) {
+    const std::string name = "elevon" + std::to_string(i);
+    XMLElement* g = require(doc, "geom", name + "_geom", where);
+    const std::vector<double> old_pos = vec3(g, "pos", where);
+    std::vector<double> size = vec3(g, "size", where), pos = old_pos;
+    size[2] = 0.5 * chord;
+    pos[2] = 0.5 * chord;  // the hinge line (the body origin) stays the leading edge
+    g->SetAttribute("size", mjcf::numbers(size).c_str());
+    g->SetAttribute("pos", mjcf::numbers(pos).c_str());
+    const double old_mass = mass_of(g, where), mass = old_mass * chord / old_chord;
+    g->SetAttribute("mass", mjcf::number(mass).c_str());
+    const double z_body = m->body_pos[3 * mj_name2id(m, mjOBJ_BODY, name.c_str()) + 2];
+    moment += mass * (z_body + pos[2]) - old_mass * (z_body + old_pos[2]);
+  }
+  // The pack keeps the balance; the aircraft is lighter by what was cut off.
+  XMLElement* battery = require(doc, "geom", "battery", where);
+  shift_z(battery, -moment / mass_of(battery, where), where);
+  doc.set_numeric("wing_aero.elevon.chord", {chord});
+}
+
+bool wants_planform_variant(const mjModel* m) { return wants_wing_chord_variant(m) || wants_elevon_chord_variant(m); }
+
+std::vector<std::string> set_planform(mjcf::Document& doc, const mjModel* m, const std::string& where) {
+  std::vector<std::string> what;
+  if (wants_wing_chord_variant(m)) {
+    set_wing_chord(doc, m, where + "wing_chord model: ");
+    what.push_back("main wing chord " + mjcf::number(param(m, "wing_aero.wing.chord")) + " m");
+  }
+  if (wants_elevon_chord_variant(m)) {
+    set_elevon_chord(doc, m, where + "elevon chord model: ");
+    what.push_back("elevon chord " + mjcf::number(param(m, "wing_aero.elevon.chord")) + " m");
+  }
+  return what;
+}
+
 }  // namespace hongsim
