@@ -150,7 +150,7 @@ entries:
     source: indoor drafts and outdoor light air; 0-3 m/s per axis for a hover test
     parameters:
       - {key: wind.steady_m_s, absent: [0, 0, 0], range: [-3, 3]}
-    experiments: [gap/ident_hover_sea.yaml, gap/ident_hover_cea.yaml]
+    experiments: [gap/ident_wind_sea.yaml, gap/ident_hover_sea.yaml]
     separates: the tilt into the wind turns with the world frame, not the body; drag grows with airspeed
 
   - name: mass_error

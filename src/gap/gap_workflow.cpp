@@ -313,7 +313,7 @@ GapResult run_gap(const GapOptions& o) {
       continue;
     }
     probe_cost[i] = (r0 - stack(rows_where(experiment_residual(ch, y[first_probe + i], y[0]), train), st)).squaredNorm() / floor_ss;
-    if (scanned[pr.k]) scans[c.label()].push_back({{"value", pr.value}, {"ms_over_floor", probe_cost[i]}});
+    scans[c.label()].push_back({{"value", pr.value}, {"ms_over_floor", probe_cost[i]}});
     const int j = chosen_probe[pr.k];
     auto key = [&](std::size_t q) {  // improving probes first, by cost; then by nearness
       const bool improves = probe_cost[q] < ms0;
