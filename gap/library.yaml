@@ -136,6 +136,13 @@ entries:
       - {key: servo.deadband_deg, absent: 0.1, range: [0.1, 3.0]}
     experiments: [gap/ident_doublets_cea.yaml, gap/ident_hover_cea.yaml]
     separates: a lag of the elevons' response at every reversal, whatever its size; a rate limit acts on large, fast ones
+    not_identifiable: >-
+      a play turns the servo command's dither into a random limit cycle. On the CEA doublets the
+      model at the hidden deadband leaves 1.5x the floor and the cost is flat over 1.3-2.4 deg
+      (hidden 1.41 / 2.36 / 2.45 deg fitted 0.92 / 1.68 / 1.66, sessions 10-14); equation
+      error, the servos driven by the logged commands, fits 1.95 for 2.45 deg, because the 200 Hz
+      log has lost the 1 kHz dither the play absorbs; a hidden 1.04 deg stays under the floor
+      (p = 0.017). It needs the servos' positions, or their commands at 1 kHz, in the log
 
   - name: gyro_bias
     description: uncalibrated gyro offset, in addition to the IMU's random turn-on bias

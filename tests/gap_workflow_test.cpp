@@ -11,6 +11,8 @@
 #include "gap/gap_eval.h"
 #include "gap/gap_workflow.h"
 #include "gap/synth.h"
+#include "io/json_file.h"
+#include "io/read_file.h"
 #include "support/scratch_dir.h"
 
 namespace hongsim::gap {
@@ -165,6 +167,47 @@ TEST(GapEval, FastStandSubsetNamesAHiddenEncoderDelayFirstAndANullNothing) {
       EXPECT_EQ(c["verdict"], "none") << c.dump();
     }
   }
+}
+
+// The summary of a campaign: a failed case is an error (not "still to run"), an entry the library
+// marks not identifiable is reported with its reason and left out of the rates, and the rates
+// are judged only once every identifiable entry has all its seeds.
+TEST(GapEval, SummaryCountsFailuresAndReportsEntriesThatAreNotIdentifiable) {
+  const ScratchDir scratch("gap_eval_summary");
+  GapEvalOptions o;
+  o.out_dir = scratch.path;
+  o.entries = {"mass_error", "servo_backlash"};
+  o.seeds = 2;
+  o.null_cases = 0;
+  o.pairs = false;
+  o.out_of_library = false;
+  o.summary_only = true;
+  o.quiet = true;
+  auto write_case = [&](const std::string& id, const nlohmann::json& score) {
+    std::filesystem::create_directories(scratch.path / "cases" / id);
+    io::write_json(scratch.path / "cases" / id / "score.json", score);
+  };
+  const nlohmann::json named = {{"id", "mass_error_1"}, {"kind", "entry"}, {"hidden", {"mass_error"}},
+                                {"named_first", true}, {"parameter_ok", true}, {"shrink", 0.9}, {"relative_error", 0.01}};
+  write_case("mass_error_1", named);
+  write_case("servo_backlash_1", {{"id", "servo_backlash_1"}, {"kind", "entry"}, {"error", "synth failed"}});
+  nlohmann::json j = run_gap_eval(o);
+  EXPECT_EQ(j["errors"], 1);
+  EXPECT_EQ(j["pending"], 2);  // mass_error_2, servo_backlash_2
+  EXPECT_FALSE(j["entries"]["servo_backlash"]["not_identifiable"].get<std::string>().empty());
+  EXPECT_EQ(j["identifiable_entries"], 1);
+  EXPECT_EQ(j["requirements"]["identifiable_entries_14"], false);
+  EXPECT_TRUE(j["requirements"]["entries_named_first_90_and_parameter_90"].is_null()) << "mass_error has 1 of 2 seeds";
+  nlohmann::json second = named;
+  second["id"] = "mass_error_2";
+  write_case("mass_error_2", second);
+  j = run_gap_eval(o);
+  EXPECT_EQ(j["requirements"]["entries_named_first_90_and_parameter_90"], true) << "servo_backlash is not counted";
+  second["named_first"] = false;
+  write_case("mass_error_2", second);
+  j = run_gap_eval(o);
+  EXPECT_EQ(j["requirements"]["entries_named_first_90_and_parameter_90"], false);
+  EXPECT_NE(io::read_file(scratch.path / "gap_eval.md").find("Not identifiable (counted against the 14): `servo_backlash`"), std::string::npos);
 }
 
 }  // namespace

@@ -114,13 +114,14 @@ EffectLibrary load_library(const std::filesystem::path& file) {
   std::set<std::string> names;
   for (const auto& n : root["entries"]) {
     if (!n.IsMap()) fail(file, n, "an entry must be a mapping");
-    check_keys(file, n, {"name", "description", "source", "parameters", "experiments", "separates"});
+    check_keys(file, n, {"name", "description", "source", "parameters", "experiments", "separates", "not_identifiable"});
     LibraryEntry e;
     e.name = text(file, n, "name");
     if (!names.insert(e.name).second) fail(file, n, "entry '" + e.name + "' appears twice");
     e.description = text(file, n, "description");
     e.source = text(file, n, "source");
     e.separates = n["separates"] ? n["separates"].as<std::string>() : "";
+    e.not_identifiable = n["not_identifiable"] ? n["not_identifiable"].as<std::string>() : "";
     if (!n["parameters"] || !n["parameters"].IsSequence() || n["parameters"].size() == 0)
       fail(file, n, e.name + ": needs a 'parameters' list");
     for (const auto& p : n["parameters"]) e.parameters.push_back(read_parameter(file, p, e.name));

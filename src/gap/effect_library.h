@@ -24,6 +24,9 @@ struct LibraryParameter {
 
 struct LibraryEntry {
   std::string name, description, source, separates;
+  // Non-empty: why no experiment of the library identifies the entry, with the numbers; gap-eval
+  // reports it and does not count it among the entries that meet the rates.
+  std::string not_identifiable;
   std::vector<LibraryParameter> parameters;
   std::vector<std::string> experiments;  // scenario files and stand protocols (stand/...), relative to scenarios/
   int fitted_size() const;               // components of the fitted parameters

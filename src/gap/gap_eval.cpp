@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -263,6 +264,7 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
   const std::vector<EvalCase> cases = plan_cases(o, lib);
   nlohmann::json scores = nlohmann::json::array();
   int pending = 0;  // cases not finished (summary_only)
+  std::map<std::string, int> pending_by_kind;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const EvalCase& c = cases[i];
     const auto dir = o.out_dir / "cases" / c.id;
@@ -277,6 +279,7 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
     }
     if (o.summary_only) {
       ++pending;
+      ++pending_by_kind[c.kind];
       continue;
     }
     if (!o.quiet) std::fprintf(stderr, "hongsim gap-eval: case %zu/%zu %s\n", i + 1, cases.size(), c.id.c_str());
@@ -380,14 +383,30 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
       ++ool_n; ool_ok += s["ok"].get<bool>();
     }
   }
-  bool all_entries_ok = true;
+  // The rates are judged on every identifiable entry of the plan, each with all its seeds.
+  bool all_entries_ok = true, all_entries_run = true;
+  int identifiable = 0;
+  std::vector<std::string> plan_entries = o.entries;
+  if (plan_entries.empty())
+    for (const auto& e : lib.entries) plan_entries.push_back(e.name);
+  for (const auto& name : plan_entries) {
+    const std::string& why = lib.entry(name).not_identifiable;
+    if (!why.empty()) {
+      per_entry[name]["not_identifiable"] = why;
+      continue;
+    }
+    ++identifiable;
+    if (!per_entry.contains(name) || per_entry[name]["cases"].get<int>() < o.seeds) all_entries_run = false;
+  }
   for (auto& [name, e] : per_entry.items()) {
+    if (!e.contains("cases")) continue;  // not identifiable and not run
     const double n = e["cases"].get<double>();
     e["named_first_rate"] = e["named_first"].get<double>() / n;
     e["parameter_ok_rate"] = e["parameter_ok"].get<double>() / n;
     e["median_shrink"] = median(e["shrinks"].get<std::vector<double>>());
     e["median_relative_error"] = e.contains("relative_errors") ? median(e["relative_errors"].get<std::vector<double>>()) : NAN;
-    all_entries_ok = all_entries_ok && e["named_first_rate"].get<double>() >= 0.9 && e["parameter_ok_rate"].get<double>() >= 0.9;
+    if (!e.contains("not_identifiable"))
+      all_entries_ok = all_entries_ok && e["named_first_rate"].get<double>() >= 0.9 && e["parameter_ok_rate"].get<double>() >= 0.9;
   }
   nlohmann::json j;
   j["entries"] = per_entry;
@@ -397,13 +416,21 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
   j["pairs"] = {{"cases", pair_n}, {"both_named_rate", pair_n ? double(pair_ok) / pair_n : NAN}};
   j["out_of_library"] = {{"cases", ool_n}, {"unexplained_rate", ool_n ? double(ool_ok) / ool_n : NAN}};
   j["errors"] = errors;
-  // null where no case of the kind was scored: not measured is not met.
+  // A rate is judged once its kind's cases are all scored: until then a passing rate is null
+  // (not measured is not met) and a failing one reads as failing.
+  auto met_kind = [&](const std::string& kind, int n, bool ok) {
+    return n == 0 || (ok && pending_by_kind[kind] > 0) ? nlohmann::json() : nlohmann::json(ok);
+  };
   auto met = [](int n, bool ok) { return n == 0 ? nlohmann::json() : nlohmann::json(ok); };
-  j["requirements"] = {{"entries_named_first_90_and_parameter_90", met(static_cast<int>(per_entry.size()), all_entries_ok)},
+  // A failing entry fails the requirement at once; passing needs every identifiable entry run.
+  j["identifiable_entries"] = identifiable;
+  j["requirements"] = {{"entries_named_first_90_and_parameter_90",
+                        all_entries_ok && !all_entries_run ? nlohmann::json() : nlohmann::json(all_entries_ok)},
+                       {"identifiable_entries_14", identifiable >= 14},
                        {"median_shrink_50", met(static_cast<int>(shrinks.size()), median(shrinks) >= 0.5)},
-                       {"null_none_95", met(null_n, null_n && double(null_ok) / null_n >= 0.95)},
-                       {"pairs_80", met(pair_n, pair_n && double(pair_ok) / pair_n >= 0.8)},
-                       {"out_of_library_80", met(ool_n, ool_n && double(ool_ok) / ool_n >= 0.8)}};
+                       {"null_none_95", met_kind("null", null_n, null_n && double(null_ok) / null_n >= 0.95)},
+                       {"pairs_80", met_kind("pair", pair_n, pair_n && double(pair_ok) / pair_n >= 0.8)},
+                       {"out_of_library_80", met_kind("out_of_library", ool_n, ool_n && double(ool_ok) / ool_n >= 0.8)}};
   j["pending"] = pending;
   j["cases"] = scores;
   j["options"] = {{"seeds", o.seeds}, {"sets", o.sets}, {"bootstrap", o.bootstrap}};
@@ -414,12 +441,17 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
         "|---|---|---|---|---|---|\n";
   auto pct = [](double v) { char b[32]; std::snprintf(b, sizeof b, "%.0f %%", 100 * v); return std::string(std::isfinite(v) ? b : "-"); };
   auto small_pct = [](double v) { char b[32]; std::snprintf(b, sizeof b, "%.2g %%", 100 * v); return std::string(std::isfinite(v) ? b : "-"); };
-  for (const auto& [name, e] : per_entry.items())
-    md << "| " << name << " | " << e["cases"].get<int>() << " | " << pct(e["named_first_rate"].get<double>()) << " | "
+  for (const auto& [name, e] : per_entry.items()) {
+    if (!e.contains("cases")) continue;
+    md << "| " << name << (e.contains("not_identifiable") ? " (not identifiable)" : "") << " | " << e["cases"].get<int>() << " | " << pct(e["named_first_rate"].get<double>()) << " | "
        << pct(e["parameter_ok_rate"].get<double>()) << " | "
        << (e["median_relative_error"].is_number() ? small_pct(e["median_relative_error"].get<double>()) : "-") << " | "
        << pct(e["median_shrink"].get<double>()) << " |\n";
-  md << "\nnull: " << null_ok << "/" << null_n << " 'no missing effect found'; pairs: " << pair_ok << "/" << pair_n
+  }
+  md << "\n";
+  for (const auto& [name, e] : per_entry.items())
+    if (e.contains("not_identifiable")) md << "Not identifiable (counted against the 14): `" << name << "`: " << e["not_identifiable"].get<std::string>() << "\n\n";
+  md << "null: " << null_ok << "/" << null_n << " 'no missing effect found'; pairs: " << pair_ok << "/" << pair_n
      << " both named; out of library: " << ool_ok << "/" << ool_n << " 'unexplained'; errors: " << errors;
   if (pending) md << "; not run yet: " << pending << " case(s)";
   md << "\n";
