@@ -457,16 +457,16 @@ GapResult run_gap(const GapOptions& o) {
   Eigen::VectorXd r_now = r0;
   std::vector<std::string> rejected;  // named by the linear step, refused by the simulator
   const std::vector<std::vector<int>> all_groups = sp.groups;
-  // Naming starts only where there is something to explain: the whole residual must be
-  // significant against the floor (the omnibus test before the stepwise ones), else picking the
-  // best of a scan's probes would fit noise.
-  // The first step's shares are of the first residual's excess; later steps' of what the
-  // fits so far leave. A second effect a hundred times smaller than the first (a gyro bias
-  // beside a payload: 0.5 % of the first excess, still 1.26x the floor at p = 4e-10) is then
-  // named when it explains its own part of the remainder.
+  // Every step needs something to explain: the omnibus test against the nominal floor, on the
+  // first residual and then on what the fits so far leave (else picking the best of a scan's
+  // probes fits noise, and a pair's remainder at the floor names a third entry). The first
+  // step's shares are of the first residual's excess, later steps' of what is left: a second
+  // effect a hundred times smaller than the first (a gyro bias beside a payload: 0.5 % of the
+  // first excess, still 1.26x the floor at p = 4e-10) is named when it explains its own part.
   const double first_excess = sp.reference_excess;
   auto excess_now = [&] { return chosen.empty() ? first_excess : r_now.squaredNorm() - floor_ss; };
-  while (p_overall0 < alpha && first_excess > 0 && excess_now() > 0) {
+  auto significant_now = [&] { return f_test_p(r_now.squaredNorm() / floor_ss, n_eff_stack, n_eff_floor) < alpha; };
+  while (first_excess > 0 && excess_now() > 0 && significant_now()) {
     sp.r = r_now;
     sp.reference_excess = excess_now();
     const SelectionStep step = next_entry(sp, chosen, o.selection);
