@@ -443,14 +443,17 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
   auto small_pct = [](double v) { char b[32]; std::snprintf(b, sizeof b, "%.2g %%", 100 * v); return std::string(std::isfinite(v) ? b : "-"); };
   for (const auto& [name, e] : per_entry.items()) {
     if (!e.contains("cases")) continue;
-    md << "| " << name << (e.contains("not_identifiable") ? " (not identifiable)" : "") << " | " << e["cases"].get<int>() << " | " << pct(e["named_first_rate"].get<double>()) << " | "
+    md << "| " << name << (e.contains("not_identifiable") ? " (not identifiable)" : "") << " | " << e["cases"].get<int>()
+       << " | " << pct(e["named_first_rate"].get<double>()) << " | "
        << pct(e["parameter_ok_rate"].get<double>()) << " | "
        << (e["median_relative_error"].is_number() ? small_pct(e["median_relative_error"].get<double>()) : "-") << " | "
        << pct(e["median_shrink"].get<double>()) << " |\n";
   }
   md << "\n";
   for (const auto& [name, e] : per_entry.items())
-    if (e.contains("not_identifiable")) md << "Not identifiable (counted against the 14): `" << name << "`: " << e["not_identifiable"].get<std::string>() << "\n\n";
+    if (e.contains("not_identifiable"))
+      md << "Not identifiable (counted against the 14): `" << name << "`: " << e["not_identifiable"].get<std::string>()
+         << "\n\n";
   md << "null: " << null_ok << "/" << null_n << " 'no missing effect found'; pairs: " << pair_ok << "/" << pair_n
      << " both named; out of library: " << ool_ok << "/" << ool_n << " 'unexplained'; errors: " << errors;
   if (pending) md << "; not run yet: " << pending << " case(s)";
