@@ -7,6 +7,8 @@
 
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "physics/blade_flap.h"
 #include "sim/flight_rig.h"
@@ -31,6 +33,11 @@ Pose pose(const mjModel* m) {
           m->geom_pos[3 * wing + 2] - m->geom_size[3 * wing + 2],
           m->body_pos[3 * mj_name2id(m, mjOBJ_BODY, "elevon1") + 2],
           m->geom_pos[3 * mj_name2id(m, mjOBJ_GEOM, "servo1") + 2]};
+}
+
+// The hover scenario's model with `sets` (scenario keys) applied.
+ModelPtr hover_model(const std::vector<std::string>& sets) {
+  return scenario_model(load_scenario(std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios" / "hover_sea.yaml", sets));
 }
 
 ModelPtr with_chord(double chord) {
@@ -60,14 +67,11 @@ TEST(WingChordModel, KeepsMassBalanceAndLeadingEdgeAndMovesTheTrailingEdge) {
 }
 
 TEST(WingChordModel, AScenarioOverlayFliesTheVariantAtBothFidelitiesAndWithFlap) {
-  const auto file = std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios" / "hover_sea.yaml";
   for (const char* rotor : {"blade_resolved", "quasi_steady"}) {
-    const Scenario s = load_scenario(file, {"effects.wing_aero.wing.chord=0.25", std::string("rotor_model=") + rotor});
-    ModelPtr m = scenario_model(s);
+    ModelPtr m = hover_model({"effects.wing_aero.wing.chord=0.25", std::string("rotor_model=") + rotor});
     EXPECT_NEAR(geometric_wing_chord(m.get()), 0.25, 1e-12) << rotor;
   }
-  const Scenario both = load_scenario(file, {"effects.wing_aero.wing.chord=0.2", "effects.blade_flap.enabled=1"});
-  ModelPtr m = scenario_model(both);
+  ModelPtr m = hover_model({"effects.wing_aero.wing.chord=0.2", "effects.blade_flap.enabled=1"});
   EXPECT_NEAR(geometric_wing_chord(m.get()), 0.2, 1e-12);
   EXPECT_GE(blade_flap_joint(m.get(), 1, 0), 0);
   EXPECT_NO_THROW(Simulation sim(std::move(m)));
@@ -81,9 +85,7 @@ TEST(WingChordModel, ElevonsOfAnotherChordKeepTheirHingeLineAndTheBalance) {
   const Pose p0 = pose(nominal.get());
   const double mass0 = nominal->body_mass[mj_name2id(nominal.get(), mjOBJ_BODY, "elevon2")];  // its geom's
   for (const char* rotor : {"blade_resolved", "quasi_steady"}) {
-    const auto file = std::filesystem::path(HONGSIM_SOURCE_DIR) / "scenarios" / "hover_sea.yaml";
-    const Scenario s = load_scenario(file, {"effects.wing_aero.elevon.chord=0.036", std::string("rotor_model=") + rotor});
-    ModelPtr m = scenario_model(s);
+    ModelPtr m = hover_model({"effects.wing_aero.elevon.chord=0.036", std::string("rotor_model=") + rotor});
     EXPECT_NEAR(geometric_elevon_chord(m.get()), 0.036, 1e-12) << rotor;
     const int g = mj_name2id(m.get(), mjOBJ_GEOM, "elevon2_geom");
     EXPECT_NEAR(m->geom_pos[3 * g + 2] - m->geom_size[3 * g + 2], 0.0, 1e-12) << "the hinge line stays";

@@ -168,12 +168,17 @@ nlohmann::json score_case(const EvalCase& c, const nlohmann::json& g, const Effe
 
 // The plan: every case of the options, in a fixed order (entries, nulls, pairs, out of library),
 // filtered by --only and --case.
-std::vector<EvalCase> plan_cases(const GapEvalOptions& o, const EffectLibrary& lib) {
-  std::vector<EvalCase> cases;
+// The entries the plan hides: --entries, else the whole library.
+std::vector<std::string> plan_entries(const GapEvalOptions& o, const EffectLibrary& lib) {
   std::vector<std::string> names = o.entries;
   if (names.empty())
     for (const auto& e : lib.entries) names.push_back(e.name);
-  for (const auto& name : names) {
+  return names;
+}
+
+std::vector<EvalCase> plan_cases(const GapEvalOptions& o, const EffectLibrary& lib) {
+  std::vector<EvalCase> cases;
+  for (const auto& name : plan_entries(o, lib)) {
     const LibraryEntry& e = lib.entry(name);
     const int index = static_cast<int>(&e - lib.entries.data());
     for (int k = 1; k <= o.seeds; ++k) {
@@ -386,10 +391,7 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
   // The rates are judged on every identifiable entry of the plan, each with all its seeds.
   bool all_entries_ok = true, all_entries_run = true;
   int identifiable = 0;
-  std::vector<std::string> plan_entries = o.entries;
-  if (plan_entries.empty())
-    for (const auto& e : lib.entries) plan_entries.push_back(e.name);
-  for (const auto& name : plan_entries) {
+  for (const auto& name : plan_entries(o, lib)) {
     const std::string& why = lib.entry(name).not_identifiable;
     if (!why.empty()) {
       per_entry[name]["not_identifiable"] = why;
@@ -416,21 +418,21 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
   j["pairs"] = {{"cases", pair_n}, {"both_named_rate", pair_n ? double(pair_ok) / pair_n : NAN}};
   j["out_of_library"] = {{"cases", ool_n}, {"unexplained_rate", ool_n ? double(ool_ok) / ool_n : NAN}};
   j["errors"] = errors;
-  // A rate is judged once its kind's cases are all scored: until then a passing rate is null
-  // (not measured is not met) and a failing one reads as failing.
-  auto met_kind = [&](const std::string& kind, int n, bool ok) {
-    return n == 0 || (ok && pending_by_kind[kind] > 0) ? nlohmann::json() : nlohmann::json(ok);
+  // A rate is null where nothing is measured (not measured is not met). A passing rate is also
+  // null until every case it covers is scored; a failing one reads as failing at once.
+  auto judged = [](bool measured, bool ok, bool complete) {
+    return !measured || (ok && !complete) ? nlohmann::json() : nlohmann::json(ok);
   };
-  auto met = [](int n, bool ok) { return n == 0 ? nlohmann::json() : nlohmann::json(ok); };
-  // A failing entry fails the requirement at once; passing needs every identifiable entry run.
+  auto kind_rate = [&](const std::string& kind, int n, int ok, double rate) {
+    return judged(n > 0, n > 0 && double(ok) / n >= rate, pending_by_kind[kind] == 0);
+  };
   j["identifiable_entries"] = identifiable;
-  j["requirements"] = {{"entries_named_first_90_and_parameter_90",
-                        all_entries_ok && !all_entries_run ? nlohmann::json() : nlohmann::json(all_entries_ok)},
+  j["requirements"] = {{"entries_named_first_90_and_parameter_90", judged(true, all_entries_ok, all_entries_run)},
                        {"identifiable_entries_14", identifiable >= 14},
-                       {"median_shrink_50", met(static_cast<int>(shrinks.size()), median(shrinks) >= 0.5)},
-                       {"null_none_95", met_kind("null", null_n, null_n && double(null_ok) / null_n >= 0.95)},
-                       {"pairs_80", met_kind("pair", pair_n, pair_n && double(pair_ok) / pair_n >= 0.8)},
-                       {"out_of_library_80", met_kind("out_of_library", ool_n, ool_n && double(ool_ok) / ool_n >= 0.8)}};
+                       {"median_shrink_50", judged(!shrinks.empty(), median(shrinks) >= 0.5, true)},
+                       {"null_none_95", kind_rate("null", null_n, null_ok, 0.95)},
+                       {"pairs_80", kind_rate("pair", pair_n, pair_ok, 0.8)},
+                       {"out_of_library_80", kind_rate("out_of_library", ool_n, ool_ok, 0.8)}};
   j["pending"] = pending;
   j["cases"] = scores;
   j["options"] = {{"seeds", o.seeds}, {"sets", o.sets}, {"bootstrap", o.bootstrap}};

@@ -459,14 +459,13 @@ GapResult run_gap(const GapOptions& o) {
   const std::vector<std::vector<int>> all_groups = sp.groups;
   // Every step needs something to explain: the omnibus test against the nominal floor, on the
   // first residual and then on what the fits so far leave (else picking the best of a scan's
-  // probes fits noise, and a pair's remainder at the floor names a third entry). The first
-  // step's shares are of the first residual's excess, later steps' of what is left: a second
-  // effect a hundred times smaller than the first (a gyro bias beside a payload: 0.5 % of the
-  // first excess, still 1.26x the floor at p = 4e-10) is named when it explains its own part.
-  const double first_excess = sp.reference_excess;
-  auto excess_now = [&] { return chosen.empty() ? first_excess : r_now.squaredNorm() - floor_ss; };
+  // probes fits noise, and a pair's remainder at the floor names a third entry). Each step's
+  // shares are of the excess left when it is taken: a second effect a hundred times smaller
+  // than the first (a gyro bias beside a payload: 0.5 % of the first excess, still 1.26x the
+  // floor at p = 4e-10) is named when it explains its own part.
+  auto excess_now = [&] { return r_now.squaredNorm() - floor_ss; };
   auto significant_now = [&] { return f_test_p(r_now.squaredNorm() / floor_ss, n_eff_stack, n_eff_floor) < alpha; };
-  while (first_excess > 0 && excess_now() > 0 && significant_now()) {
+  while (excess_now() > 0 && significant_now()) {
     sp.r = r_now;
     sp.reference_excess = excess_now();
     const SelectionStep step = next_entry(sp, chosen, o.selection);
