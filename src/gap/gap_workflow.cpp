@@ -20,6 +20,7 @@
 #include "gap/localise.h"
 #include "gap/metrics_gap.h"
 #include "gap/replay.h"
+#include "gap/scan_vertex.h"
 #include "gap/stand_experiment.h"
 #include "gap/statistics.h"
 #include "io/json_file.h"
@@ -503,15 +504,20 @@ GapResult run_gap(const GapOptions& o) {
         const Component& c = comps[k];
         double s = c.baseline() + lin[k];
         // A scanned entry new to the model: the scan has seen the cost, the secant only guesses
-        // it. Where the best scan point explains the residual better than the nominal model, a
-        // secant more than one scan spacing from it is not trusted and the fit starts at that
-        // point: a delay's cost is rugged enough (stand: 577 / 3997 / 36 / 2374 x the floor at
-        // 0 / 0.5 / 1.0 / 1.5 ms) for a secant to start the fit in another basin, while near the
-        // best point the secant beats the grid.
+        // it. Where the best scan point explains the residual better than the nominal model, the
+        // fit starts at the vertex of the scan's cost there (gap/scan_vertex.h); where the scan
+        // has no vertex, a secant more than one scan spacing from its best point is not trusted
+        // and the fit starts at that point: a delay's cost is rugged enough (stand: 577 / 3997 /
+        // 36 / 2374 x the floor at 0 / 0.5 / 1.0 / 1.5 ms) for a secant to start the fit in
+        // another basin.
         const int best_probe = chosen_probe[k];
         if (scanned[k] && best_probe >= 0 && probe_cost[best_probe] < ms0) {
+          std::vector<ScanPoint> scan{{c.baseline(), ms0}};
+          for (std::size_t i = 0; i < probes.size(); ++i)
+            if (probes[i].k == k && run_error[first_probe + i].empty()) scan.push_back({probes[i].value, probe_cost[i]});
           const double spacing = (c.hi - c.lo) / kScanPoints;
-          if (std::fabs(s - probes[best_probe].value) > spacing) s = probes[best_probe].value;
+          if (const auto vertex = scan_vertex(scan)) s = *vertex;
+          else if (std::fabs(s - probes[best_probe].value) > spacing) s = probes[best_probe].value;
         }
         free.push_back(static_cast<int>(use_next.size()));
         use_next.push_back(k);
