@@ -12,7 +12,7 @@ void add_gap_command(CLI::App& app) {
       "gap", "Find where the model and a measured flight or stand log disagree, name the missing effect from gap/library.yaml, fit it "
              "(Ceres, simulator in the loop), write it as a model overlay and show the gap shrink on held-out data");
   struct Args {
-    std::string measured, metrics, scenario, stand, holdout, out = "out/gap", library, compare = "both";
+    std::string measured, metrics, scenario, stand, holdout, out = "out/gap", library, compare = "both", model_noise = "on";
     std::vector<std::string> models, sets, entries;
     int threads = 2, bootstrap = 200, max_iterations = 8;
     double alpha = 1e-3, rate = 50;
@@ -49,6 +49,9 @@ void add_gap_command(CLI::App& app) {
   cmd->add_option("--max-iterations", a->max_iterations, "Ceres iterations")->capture_default_str()->check(CLI::Range(1, 100));
   cmd->add_option("--grid-rate", a->rate, "comparison grid, Hz")->capture_default_str()->check(CLI::Range(1.0, 1000.0));
   cmd->add_option("--model-seed", a->model_seed, "noise seed of the model's replays")->capture_default_str()->check(CLI::Range(0, 1 << 30));
+  cmd->add_option("--model-noise", a->model_noise,
+                  "flights: on re-flies the model with sensor and estimator noise (the replays' seed), off without")
+      ->capture_default_str()->check(CLI::IsMember({"on", "off"}));
   cmd->add_flag("--quiet", a->quiet, "no progress output");
   cmd->add_flag("--no-plots", a->no_plots, "skip the PNG plots");
   cmd->callback([a] {
@@ -64,6 +67,7 @@ void add_gap_command(CLI::App& app) {
     o.scenario = a->scenario;
     o.stand_protocol = a->stand;
     o.compare = a->compare;
+    o.model_noise = a->model_noise == "on";
     o.holdout = a->holdout;
     o.out_dir = a->out;
     for (const auto& m : a->models) o.model_overlays.push_back(m);

@@ -11,7 +11,7 @@ void add_gap_eval_command(CLI::App& app) {
       "gap-eval", "Score the gap workflow on hidden effects: per library entry a hidden value on its experiment, plus "
                   "null, pair and out-of-library cases; resumable (finished cases are kept)");
   struct Args {
-    std::string out = "out/gap_eval", only = "all";
+    std::string out = "out/gap_eval", only = "all", model_noise = "on";
     std::vector<std::string> entries, library, sets, cases;
     int seeds = 5, nulls = -1, threads = 2, bootstrap = 100;
     bool no_pairs = false, no_ool = false, quiet = false, summary_only = false, list_cases = false;
@@ -29,6 +29,8 @@ void add_gap_eval_command(CLI::App& app) {
   cmd->add_option("--set", a->sets, "override a key of every flight scenario: KEY=VALUE (e.g. duration=5; stand protocols run as shipped)");
   cmd->add_option("--threads", a->threads, "parallel replays inside each gap run")->capture_default_str()->check(CLI::Range(1, 64));
   cmd->add_option("--bootstrap", a->bootstrap, "bootstrap resamples per gap run")->capture_default_str()->check(CLI::Range(0, 100000));
+  cmd->add_option("--model-noise", a->model_noise, "flights: the gap runs' re-flown model with noise (on) or without (off)")
+      ->capture_default_str()->check(CLI::IsMember({"on", "off"}));
   cmd->add_flag("--quiet", a->quiet, "no progress output");
   cmd->add_flag("--summary-only", a->summary_only, "score the cases finished in --out so far; run none (a campaign's table)");
   cmd->add_option("--case", a->cases, "only this case of the plan, by id (repeatable; a sweep's job)");
@@ -47,6 +49,7 @@ void add_gap_eval_command(CLI::App& app) {
     o.sets = a->sets;
     o.threads = a->threads;
     o.bootstrap = a->bootstrap;
+    o.model_noise = a->model_noise == "on";
     o.quiet = a->quiet;
     o.summary_only = a->summary_only;
     o.cases = a->cases;

@@ -17,8 +17,8 @@ FlightComparison flight_comparison(const std::string& name) {
   throw std::runtime_error("gap: --compare must be output, equation or both, not '" + name + "'");
 }
 
-FlightExperiment::FlightExperiment(Scenario scenario, FlightComparison comparison)
-    : scenario_(std::move(scenario)), comparison_(comparison) {
+FlightExperiment::FlightExperiment(Scenario scenario, FlightComparison comparison, bool model_noise)
+    : scenario_(std::move(scenario)), comparison_(comparison), model_noise_(model_noise) {
   if (output()) channels_ = residual_channels();
   if (equation()) channels_.insert(channels_.end(), equation_error_channels().begin(), equation_error_channels().end());
 }
@@ -59,7 +59,23 @@ Eigen::MatrixXd FlightExperiment::data_channels(const io::FlightLog& record, con
 Experiment::ModelRun FlightExperiment::run_model(const EffectOverlay& extra, std::uint64_t seed,
                                                  const std::filesystem::path& work) const {
   // Equation error alone needs no re-flight: the record is the trajectory.
-  return {extra, seed, output() ? replay(scenario_, extra, seed, work) : io::FlightLog{}};
+  if (!output()) return {extra, seed, io::FlightLog{}};
+  if (model_noise_) return {extra, seed, replay(scenario_, extra, seed, work)};
+  // Without noise: the IMU's white noise, turn-on bias and bias walk, the estimator's mocap,
+  // velocity and attitude noise and the log's measurement noise off. A constant gyro offset
+  // (imu.gyro_bias_rad_s) is a parameter, not noise, and stays.
+  Scenario quiet = scenario_;
+  quiet.estimator.mocap_noise_m = 0;
+  quiet.estimator.velocity_noise_m_s = 0;
+  quiet.estimator.attitude_noise_rad = 0;
+  EffectOverlay imu_quiet;
+  for (const char* key : {"gyro_noise_density", "accel_noise_density", "gyro_bias_sigma", "accel_bias_sigma",
+                          "gyro_bias_walk", "accel_bias_walk"})
+    imu_quiet["imu"][key] = {0.0};
+  MeasurementNoise none;
+  none.position_sigma_m = none.attitude_sigma_rad = none.velocity_sigma_m_s = 0;
+  none.battery_v_sigma = none.battery_a_sigma = 0;
+  return {extra, seed, replay(quiet, merge_overlays(extra, imu_quiet), seed, work, none)};
 }
 
 Eigen::MatrixXd FlightExperiment::model_channels(const ModelRun& run, const io::FlightLog& record,

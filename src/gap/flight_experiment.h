@@ -9,6 +9,15 @@
 //                    for what the aircraft did. Sees an effect where it acts, even where the
 //                    closed loop would hide or amplify it (a limit cycle cannot be re-flown).
 // "both" puts their channels side by side.
+//
+// The re-flown model is noisy by default: its sensors and estimator draw noise from the
+// replays' seed, as the aircraft's did. Without noise (model_noise false) it is the flight
+// the commands make without noise, and the records' own noise is all the comparison sees.
+// That matters where the noise's effect on the flight grows with a parameter: the cost of a
+// noisy model, bias^2 + var(record) + var(model, theta), then pulls the fit towards the
+// parameter whose own model is quietest (a cruise with a hidden canard incidence of -0.45:
+// the model-vs-model floor at the truth is 1.2-1.8x the nominal model's on most channels, and
+// the fit ended at -0.29).
 #include "gap/experiment.h"
 #include "sim/scenario.h"
 
@@ -20,7 +29,7 @@ FlightComparison flight_comparison(const std::string& name);  // output | equati
 class FlightExperiment : public Experiment {
  public:
   // `scenario.effects` already carries the nominal model's overlays (--model).
-  explicit FlightExperiment(Scenario scenario, FlightComparison comparison = FlightComparison::both);
+  explicit FlightExperiment(Scenario scenario, FlightComparison comparison = FlightComparison::both, bool model_noise = true);
 
   std::string kind() const override { return "flight"; }
   const std::vector<ChannelInfo>& channels() const override;
@@ -42,6 +51,7 @@ class FlightExperiment : public Experiment {
   bool equation() const { return comparison_ != FlightComparison::output; }
   Scenario scenario_;
   FlightComparison comparison_;
+  bool model_noise_;
   std::vector<ChannelInfo> channels_;
 };
 

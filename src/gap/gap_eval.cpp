@@ -346,11 +346,13 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
       go.out_dir = dir / "gap";
       go.threads = o.threads;
       go.selection.bootstrap = o.bootstrap;
+      go.model_noise = o.model_noise;
       go.quiet = true;
       go.plots = false;
       const GapResult r = run_gap(go);
       s = score_case(drawn, r.json, lib);
       s["lost_draws"] = lost;
+      if (!stand) s["model_noise"] = go.model_noise;
     } catch (const std::exception& e) {
       s = {{"id", c.id}, {"kind", c.kind}, {"error", e.what()}};
     }

@@ -103,7 +103,7 @@ std::unique_ptr<Experiment> make_experiment(const GapOptions& o, const EffectOve
   }
   Scenario s = load_scenario(o.scenario, o.sets);
   s.effects = merge_overlays(s.effects, model_overlay);
-  return std::make_unique<FlightExperiment>(std::move(s), flight_comparison(o.compare));
+  return std::make_unique<FlightExperiment>(std::move(s), flight_comparison(o.compare), o.model_noise);
 }
 
 }  // namespace
@@ -790,7 +790,7 @@ GapResult run_gap(const GapOptions& o) {
   j["inputs"] = {{"measured", o.measured.string()}, {"scenario", o.scenario.string()},
                  {"stand_protocol", o.stand_protocol.string()}, {"compare", ex.kind() == "flight" ? o.compare : "stand replay"},
                  {"model_overlays", nlohmann::json::array()}, {"library", lib.file.string()}, {"model_seed", o.model_seed},
-                 {"grid_rate_hz", o.grid_rate_hz}, {"threads", o.threads}};
+                 {"model_noise", o.model_noise}, {"grid_rate_hz", o.grid_rate_hz}, {"threads", o.threads}};
   for (const auto& f : o.model_overlays) j["inputs"]["model_overlays"].push_back(f.string());
   j["wall_s"] = result.wall_s;
   j["replays"] = n_runs + fit_replays;

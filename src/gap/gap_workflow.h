@@ -44,6 +44,8 @@ struct GapOptions {
   std::vector<std::string> entries;                  // restrict the library to these (empty: all)
   int threads = 2;
   std::uint64_t model_seed = 7001;  // the replays' noise; never the measured run's (unknown) seed
+  // Flights: false re-flies the model without sensor and estimator noise (gap/flight_experiment.h).
+  bool model_noise = true;
   double grid_rate_hz = 50;         // comparison grid
   double holdout_fraction = 0.3;    // without --holdout
   SelectionOptions selection;
