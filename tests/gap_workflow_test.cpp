@@ -188,7 +188,8 @@ TEST(GapEval, SummaryCountsFailuresAndReportsEntriesThatAreNotIdentifiable) {
     io::write_json(scratch.path / "cases" / id / "score.json", score);
   };
   const nlohmann::json named = {{"id", "mass_error_1"}, {"kind", "entry"}, {"hidden", {"mass_error"}},
-                                {"named_first", true}, {"parameter_ok", true}, {"shrink", 0.9}, {"relative_error", 0.01}};
+                                {"named_first", true}, {"parameter_ok", true}, {"shrink", 0.9}, {"relative_error", 0.01},
+                                {"model_noise", false}};
   write_case("mass_error_1", named);
   write_case("servo_backlash_1", {{"id", "servo_backlash_1"}, {"kind", "entry"}, {"error", "synth failed"}});
   nlohmann::json j = run_gap_eval(o);
@@ -208,6 +209,37 @@ TEST(GapEval, SummaryCountsFailuresAndReportsEntriesThatAreNotIdentifiable) {
   j = run_gap_eval(o);
   EXPECT_EQ(j["requirements"]["entries_named_first_90_and_parameter_90"], false);
   EXPECT_NE(io::read_file(scratch.path / "gap_eval.md").find("Not identifiable (counted against the 14): `servo_backlash`"), std::string::npos);
+}
+
+TEST(GapEval, AFlightScoredWithTheOtherModelNoiseIsStillToRun) {
+  const ScratchDir scratch("gap_eval_stale");
+  GapEvalOptions o;
+  o.out_dir = scratch.path;
+  o.entries = {"mass_error", "esc_lag"};  // a flight entry and a stand entry
+  o.seeds = 1;
+  o.null_cases = 0;
+  o.pairs = false;
+  o.out_of_library = false;
+  o.summary_only = true;
+  o.quiet = true;
+  auto write_case = [&](const std::string& id, const std::string& entry) {
+    std::filesystem::create_directories(scratch.path / "cases" / id);
+    // As scored before session 16: no "model_noise" (a noisy model).
+    io::write_json(scratch.path / "cases" / id / "score.json",
+                   {{"id", id}, {"kind", "entry"}, {"hidden", {entry}}, {"named_first", true}, {"parameter_ok", true},
+                    {"shrink", 0.9}, {"relative_error", 0.01}});
+  };
+  write_case("mass_error_1", "mass_error");
+  write_case("esc_lag_1", "esc_lag");
+  nlohmann::json j = run_gap_eval(o);
+  EXPECT_EQ(j["pending"], 1) << "the flight is to run again; the stand has no model noise to differ in";
+  EXPECT_EQ(j["pending_rescored"], 1);
+  EXPECT_TRUE(j["entries"].contains("esc_lag"));
+  EXPECT_FALSE(j["entries"].contains("mass_error"));
+  o.model_noise = true;
+  j = run_gap_eval(o);
+  EXPECT_EQ(j["pending"], 0);
+  EXPECT_TRUE(j["entries"].contains("mass_error"));
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ void add_gap_command(CLI::App& app) {
       "gap", "Find where the model and a measured flight or stand log disagree, name the missing effect from gap/library.yaml, fit it "
              "(Ceres, simulator in the loop), write it as a model overlay and show the gap shrink on held-out data");
   struct Args {
-    std::string measured, metrics, scenario, stand, holdout, out = "out/gap", library, compare = "both", model_noise = "on";
+    std::string measured, metrics, scenario, stand, holdout, out = "out/gap", library, compare = "both", model_noise = "off";
     std::vector<std::string> models, sets, entries;
     int threads = 2, bootstrap = 200, max_iterations = 8;
     double alpha = 1e-3, rate = 50;

@@ -11,7 +11,7 @@ void add_gap_eval_command(CLI::App& app) {
       "gap-eval", "Score the gap workflow on hidden effects: per library entry a hidden value on its experiment, plus "
                   "null, pair and out-of-library cases; resumable (finished cases are kept)");
   struct Args {
-    std::string out = "out/gap_eval", only = "all", model_noise = "on";
+    std::string out = "out/gap_eval", only = "all", model_noise = "off";
     std::vector<std::string> entries, library, sets, cases;
     int seeds = 5, nulls = -1, threads = 2, bootstrap = 100;
     bool no_pairs = false, no_ool = false, quiet = false, summary_only = false, list_cases = false;

@@ -10,14 +10,16 @@
 //                    closed loop would hide or amplify it (a limit cycle cannot be re-flown).
 // "both" puts their channels side by side.
 //
-// The re-flown model is noisy by default: its sensors and estimator draw noise from the
-// replays' seed, as the aircraft's did. Without noise (model_noise false) it is the flight
-// the commands make without noise, and the records' own noise is all the comparison sees.
-// That matters where the noise's effect on the flight grows with a parameter: the cost of a
-// noisy model, bias^2 + var(record) + var(model, theta), then pulls the fit towards the
-// parameter whose own model is quietest (a cruise with a hidden canard incidence of -0.45:
-// the model-vs-model floor at the truth is 1.2-1.8x the nominal model's on most channels, and
-// the fit ended at -0.29).
+// The re-flown model has no noise by default (model_noise false): its sensors, estimator and
+// log are exact, so it flies the one flight the commands make, and the records' own noise is
+// all the comparison sees (output error as flight-test engineers fit it). A noisy model (its
+// sensors and estimator drawing from the replays' seed, as the aircraft's did) was the default
+// until session 16. Its cost is bias^2 + var(record) + var(model, theta), and where the
+// noise's effect on the flight grows with a parameter, the fit is pulled towards the
+// parameter whose own model is quietest. A cruise with a hidden canard incidence of -0.45:
+// the model-vs-model floor at the truth is 1.2-1.8x the nominal model's on most channels; the
+// noisy model's fit ended at -0.29 with a false payload beside it, the noise-free one at
+// -0.43 +- 0.015 alone.
 #include "gap/experiment.h"
 #include "sim/scenario.h"
 
@@ -29,7 +31,7 @@ FlightComparison flight_comparison(const std::string& name);  // output | equati
 class FlightExperiment : public Experiment {
  public:
   // `scenario.effects` already carries the nominal model's overlays (--model).
-  explicit FlightExperiment(Scenario scenario, FlightComparison comparison = FlightComparison::both, bool model_noise = true);
+  explicit FlightExperiment(Scenario scenario, FlightComparison comparison = FlightComparison::both, bool model_noise = false);
 
   std::string kind() const override { return "flight"; }
   const std::vector<ChannelInfo>& channels() const override;

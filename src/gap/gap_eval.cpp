@@ -269,6 +269,7 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
   const std::vector<EvalCase> cases = plan_cases(o, lib);
   nlohmann::json scores = nlohmann::json::array();
   int pending = 0;  // cases not finished (summary_only)
+  int stale_scores = 0;  // of them, flights scored with the other model setting
   std::map<std::string, int> pending_by_kind;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const EvalCase& c = cases[i];
@@ -276,8 +277,13 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
     const auto score_file = dir / "score.json";
     if (std::filesystem::exists(score_file)) {  // resume: keep a finished case, retry a failed one
       nlohmann::json done = nlohmann::json::parse(io::read_file(score_file));
+      // A flight case scored with the other model setting (scores before session 16 carry
+      // none: their model was noisy) is run again; a summary counts it as still to run.
+      const bool stale = !is_stand_experiment(c.scenario) && !done.contains("error") &&
+                         done.value("model_noise", true) != o.model_noise;
+      if (stale) ++stale_scores;
       // A summary counts a failed case as an error, not as one still to run.
-      if (!done.contains("error") || o.summary_only) {
+      if (!stale && (!done.contains("error") || o.summary_only)) {
         scores.push_back(done);
         continue;
       }
@@ -436,8 +442,9 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
                        {"pairs_80", kind_rate("pair", pair_n, pair_ok, 0.8)},
                        {"out_of_library_80", kind_rate("out_of_library", ool_n, ool_ok, 0.8)}};
   j["pending"] = pending;
+  j["pending_rescored"] = stale_scores;
   j["cases"] = scores;
-  j["options"] = {{"seeds", o.seeds}, {"sets", o.sets}, {"bootstrap", o.bootstrap}};
+  j["options"] = {{"seeds", o.seeds}, {"sets", o.sets}, {"bootstrap", o.bootstrap}, {"model_noise", o.model_noise}};
   io::write_json(o.out_dir / "gap_eval.json", j);
 
   std::ostringstream md;
@@ -461,6 +468,7 @@ nlohmann::json run_gap_eval(const GapEvalOptions& o) {
   md << "null: " << null_ok << "/" << null_n << " 'no missing effect found'; pairs: " << pair_ok << "/" << pair_n
      << " both named; out of library: " << ool_ok << "/" << ool_n << " 'unexplained'; errors: " << errors;
   if (pending) md << "; not run yet: " << pending << " case(s)";
+  if (pending && stale_scores) md << " (" << stale_scores << " of them scored with the other model noise setting, to run again)";
   md << "\n";
   io::write_file_atomically(o.out_dir / "gap_eval.md", md.str());
   return j;

@@ -26,7 +26,9 @@ struct GapEvalOptions {
   std::vector<std::string> sets;     // --set on every flight scenario (e.g. duration=5 for a quick run)
   int threads = 2;
   int bootstrap = 100;
-  bool model_noise = true;           // flights: the gap runs' re-flown model (GapOptions::model_noise)
+  // Flights: the gap runs' re-flown model (GapOptions::model_noise). A flight case scored with
+  // the other setting is run again (and counted as still to run by a summary).
+  bool model_noise = false;
   bool quiet = false;
   bool summary_only = false;         // score the finished cases only; run nothing (campaigns)
   std::vector<std::string> cases;    // only these cases of the plan, by id (a sweep's jobs)

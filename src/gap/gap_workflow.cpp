@@ -464,8 +464,46 @@ GapResult run_gap(const GapOptions& o) {
   // shares are of the excess left when it is taken: a second effect a hundred times smaller
   // than the first (a gyro bias beside a payload: 0.5 % of the first excess, still 1.26x the
   // floor at p = 4e-10) is named when it explains its own part.
+  // The fitted model's own floor, per channel as a ratio to the nominal one (at least 1): a
+  // named effect that pushes the closed loop towards an authority limit (a centre of mass 1.8 cm
+  // off takes half the cyclic in hover) makes the same noise move the flight more, and against
+  // the nominal floor a right fit of com_offset still left 1.8x. Costs kNullRecords replays.
+  auto fitted_floor_ratio = [&](const std::vector<int>& use_k, const std::vector<double>& theta,
+                                const Experiment::ModelRun& run, const std::string& tag) {
+    std::vector<double> ratio(C, 1.0);
+    if (use_k.empty()) return ratio;
+    const EffectOverlay extra = components_overlay(comps, use_k, theta);
+    std::vector<Eigen::MatrixXd> diffs(kNullRecords);
+    run_parallel(kNullRecords, o.threads, [&](int k) {
+      const io::FlightLog rec = ex.simulate(extra, o.model_seed + 1 + k, work / (tag + std::to_string(k)));
+      diffs[k] = rows_where(experiment_residual(ch, ex.data_channels(rec, grid), ex.model_channels(run, rec, grid)), train);
+    });
+    fit_replays += kNullRecords;
+    for (int c : active) {
+      double ms = 0;
+      for (const auto& d : diffs) ms += mean_square(d.col(c));
+      ratio[c] = std::max(1.0, ms / diffs.size() / (st[c].scale * st[c].scale));
+    }
+    return ratio;
+  };
+  // Sum of squares of a stacked residual with each channel's floor scaled by `ratio`.
+  auto ss_against = [&](const Eigen::VectorXd& r, const std::vector<double>& ratio) {
+    const long rows_t = static_cast<long>(resid0_train.rows());
+    double ss = 0;
+    long i = 0;
+    for (int c : active) {
+      ss += r.segment(i, rows_t).squaredNorm() / ratio[c];
+      i += rows_t;
+    }
+    return ss;
+  };
+  // Whether anything is left to explain is judged against the floor of the model fitted so
+  // far, as the verdict is. Against the nominal floor, what a right payload fit left (0.12 kg,
+  // identification hover) stayed significant, and a false hinge friction (p = 2e-9) and canard
+  // incidence were named after it. The shares stay of the nominal floor's excess.
+  std::vector<double> ratio_now(C, 1.0);
   auto excess_now = [&] { return r_now.squaredNorm() - floor_ss; };
-  auto significant_now = [&] { return f_test_p(r_now.squaredNorm() / floor_ss, n_eff_stack, n_eff_floor) < alpha; };
+  auto significant_now = [&] { return f_test_p(ss_against(r_now, ratio_now) / floor_ss, n_eff_stack, n_eff_floor) < alpha; };
   while (excess_now() > 0 && significant_now()) {
     sp.r = r_now;
     sp.reference_excess = excess_now();
@@ -565,6 +603,7 @@ GapResult run_gap(const GapOptions& o) {
     theta_fit = best->fitted.fit.theta;
     r_now = best->fitted.r;
     fitted_run = std::move(best->fitted.run);
+    ratio_now = fitted_floor_ratio(use, theta_fit, fitted_run, "step" + std::to_string(chosen.size()) + "_floor");
   }
   // The joint fit of everything named, to convergence (one entry whose step fit converged: that
   // fit was the joint one).
@@ -589,34 +628,9 @@ GapResult run_gap(const GapOptions& o) {
   sp.r = r_now;
   const std::vector<double> confidence = bootstrap_confidence(sp, chosen, contribution, o.selection);
   const double ms1_nominal_floor = r_now.squaredNorm() / floor_ss;
-  // What the fit leaves is judged against the fitted model's own floor, per channel the larger
-  // of the two: a named effect that pushes the closed loop towards an authority limit (a centre
-  // of mass 1.8 cm off takes half the cyclic in hover) makes the same noise move the flight
-  // more, and against the nominal floor a right fit of com_offset still left 1.8x.
-  std::vector<double> floor_ratio(C, 1.0);
-  if (!use.empty()) {
-    const EffectOverlay fitted_extra = components_overlay(comps, use, theta_fit);
-    std::vector<Eigen::MatrixXd> diffs(kNullRecords);
-    run_parallel(kNullRecords, o.threads, [&](int k) {
-      const io::FlightLog rec = ex.simulate(fitted_extra, o.model_seed + 1 + k, work / ("fitted_floor" + std::to_string(k)));
-      diffs[k] = rows_where(experiment_residual(ch, ex.data_channels(rec, grid), ex.model_channels(fitted_run, rec, grid)), train);
-    });
-    for (int c : active) {
-      double ms = 0;
-      for (const auto& d : diffs) ms += mean_square(d.col(c));
-      floor_ratio[c] = std::max(1.0, ms / diffs.size() / (st[c].scale * st[c].scale));
-    }
-  }
-  double ss1 = 0;
-  {
-    const long rows_t = static_cast<long>(resid0_train.rows());
-    long i = 0;
-    for (int c : active) {
-      ss1 += r_now.segment(i, rows_t).squaredNorm() / floor_ratio[c];
-      i += rows_t;
-    }
-  }
-  const double ms1 = ss1 / floor_ss;
+  // What the fit leaves is judged against the fitted model's own floor (fitted_floor_ratio).
+  const std::vector<double> floor_ratio = fitted_floor_ratio(use, theta_fit, fitted_run, "fitted_floor");
+  const double ms1 = ss_against(r_now, floor_ratio) / floor_ss;
   const double p_overall1 = f_test_p(ms1, n_eff_stack, n_eff_floor);
 
   // Verdict.

@@ -44,8 +44,9 @@ struct GapOptions {
   std::vector<std::string> entries;                  // restrict the library to these (empty: all)
   int threads = 2;
   std::uint64_t model_seed = 7001;  // the replays' noise; never the measured run's (unknown) seed
-  // Flights: false re-flies the model without sensor and estimator noise (gap/flight_experiment.h).
-  bool model_noise = true;
+  // Flights: true re-flies the model with sensor and estimator noise from model_seed, false
+  // (default) without (gap/flight_experiment.h).
+  bool model_noise = false;
   double grid_rate_hz = 50;         // comparison grid
   double holdout_fraction = 0.3;    // without --holdout
   SelectionOptions selection;
