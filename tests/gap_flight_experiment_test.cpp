@@ -20,24 +20,30 @@ Scenario short_hover() { return load_scenario(kRoot / "scenarios" / "gap" / "ide
 
 bool same_log(const io::FlightLog& a, const io::FlightLog& b) { return a.columns == b.columns && a.data == b.data; }
 
+// The model's flights from seeds 1 and 2 (and the experiment, for more).
+struct TwoSeeds {
+  FlightExperiment ex;
+  io::FlightLog a, b;
+};
+TwoSeeds fly_two_seeds(bool model_noise, const std::filesystem::path& dir) {
+  FlightExperiment ex(short_hover(), FlightComparison::output, model_noise);
+  io::FlightLog a = ex.run_model({}, 1, dir / "a").log, b = ex.run_model({}, 2, dir / "b").log;
+  EXPECT_GT(a.rows(), 100u);
+  return {std::move(ex), std::move(a), std::move(b)};
+}
+
 TEST(GapFlightExperiment, ANoisyModelFliesAnotherFlightPerSeed) {
   const ScratchDir scratch("gap_flight_noisy");
-  const FlightExperiment ex(short_hover(), FlightComparison::output, true);
-  const auto a = ex.run_model({}, 1, scratch.path / "a");
-  const auto b = ex.run_model({}, 2, scratch.path / "b");
-  ASSERT_GT(a.log.rows(), 100u);
-  EXPECT_FALSE(same_log(a.log, b.log));
+  const TwoSeeds f = fly_two_seeds(true, scratch.path);
+  EXPECT_FALSE(same_log(f.a, f.b));
 }
 
 TEST(GapFlightExperiment, AModelWithoutNoiseFliesOneFlightWhateverTheSeed) {
   const ScratchDir scratch("gap_flight_quiet");
-  const FlightExperiment ex(short_hover(), FlightComparison::output, false);
-  const auto a = ex.run_model({}, 1, scratch.path / "a");
-  const auto b = ex.run_model({}, 2, scratch.path / "b");
-  ASSERT_GT(a.log.rows(), 100u);
-  EXPECT_TRUE(same_log(a.log, b.log));
-  const auto offset = ex.run_model({{"imu", {{"gyro_bias_rad_s", {0.0, 0.0, 0.02}}}}}, 1, scratch.path / "c");
-  EXPECT_FALSE(same_log(a.log, offset.log));
+  const TwoSeeds f = fly_two_seeds(false, scratch.path);
+  EXPECT_TRUE(same_log(f.a, f.b));
+  const auto offset = f.ex.run_model({{"imu", {{"gyro_bias_rad_s", {0.0, 0.0, 0.02}}}}}, 1, scratch.path / "c");
+  EXPECT_FALSE(same_log(f.a, offset.log));
 }
 
 }  // namespace

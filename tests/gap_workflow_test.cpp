@@ -172,17 +172,23 @@ TEST(GapEval, FastStandSubsetNamesAHiddenEncoderDelayFirstAndANullNothing) {
 // The summary of a campaign: a failed case is an error (not "still to run"), an entry the library
 // marks not identifiable is reported with its reason and left out of the rates, and the rates
 // are judged only once every identifiable entry has all its seeds.
-TEST(GapEval, SummaryCountsFailuresAndReportsEntriesThatAreNotIdentifiable) {
-  const ScratchDir scratch("gap_eval_summary");
+// A summary over these entries' cases only (no nulls, pairs or out-of-library cases).
+GapEvalOptions entries_summary(const std::filesystem::path& dir, std::vector<std::string> entries, int seeds) {
   GapEvalOptions o;
-  o.out_dir = scratch.path;
-  o.entries = {"mass_error", "servo_backlash"};
-  o.seeds = 2;
+  o.out_dir = dir;
+  o.entries = std::move(entries);
+  o.seeds = seeds;
   o.null_cases = 0;
   o.pairs = false;
   o.out_of_library = false;
   o.summary_only = true;
   o.quiet = true;
+  return o;
+}
+
+TEST(GapEval, SummaryCountsFailuresAndReportsEntriesThatAreNotIdentifiable) {
+  const ScratchDir scratch("gap_eval_summary");
+  GapEvalOptions o = entries_summary(scratch.path, {"mass_error", "servo_backlash"}, 2);
   auto write_case = [&](const std::string& id, const nlohmann::json& score) {
     std::filesystem::create_directories(scratch.path / "cases" / id);
     io::write_json(scratch.path / "cases" / id / "score.json", score);
@@ -213,15 +219,7 @@ TEST(GapEval, SummaryCountsFailuresAndReportsEntriesThatAreNotIdentifiable) {
 
 TEST(GapEval, AFlightScoredWithTheOtherModelNoiseIsStillToRun) {
   const ScratchDir scratch("gap_eval_stale");
-  GapEvalOptions o;
-  o.out_dir = scratch.path;
-  o.entries = {"mass_error", "esc_lag"};  // a flight entry and a stand entry
-  o.seeds = 1;
-  o.null_cases = 0;
-  o.pairs = false;
-  o.out_of_library = false;
-  o.summary_only = true;
-  o.quiet = true;
+  GapEvalOptions o = entries_summary(scratch.path, {"mass_error", "esc_lag"}, 1);  // a flight and a stand entry
   auto write_case = [&](const std::string& id, const std::string& entry) {
     std::filesystem::create_directories(scratch.path / "cases" / id);
     // As scored before session 16: no "model_noise" (a noisy model).

@@ -458,12 +458,6 @@ GapResult run_gap(const GapOptions& o) {
   Eigen::VectorXd r_now = r0;
   std::vector<std::string> rejected;  // named by the linear step, refused by the simulator
   const std::vector<std::vector<int>> all_groups = sp.groups;
-  // Every step needs something to explain: the omnibus test against the nominal floor, on the
-  // first residual and then on what the fits so far leave (else picking the best of a scan's
-  // probes fits noise, and a pair's remainder at the floor names a third entry). Each step's
-  // shares are of the excess left when it is taken: a second effect a hundred times smaller
-  // than the first (a gyro bias beside a payload: 0.5 % of the first excess, still 1.26x the
-  // floor at p = 4e-10) is named when it explains its own part.
   // The fitted model's own floor, per channel as a ratio to the nominal one (at least 1): a
   // named effect that pushes the closed loop towards an authority limit (a centre of mass 1.8 cm
   // off takes half the cyclic in hover) makes the same noise move the flight more, and against
@@ -497,10 +491,15 @@ GapResult run_gap(const GapOptions& o) {
     }
     return ss;
   };
-  // Whether anything is left to explain is judged against the floor of the model fitted so
-  // far, as the verdict is. Against the nominal floor, what a right payload fit left (0.12 kg,
-  // identification hover) stayed significant, and a false hinge friction (p = 2e-9) and canard
-  // incidence were named after it. The shares stay of the nominal floor's excess.
+  // Every step needs something to explain: the omnibus test on the first residual and then on
+  // what the fits so far leave (else picking the best of a scan's probes fits noise, and a
+  // pair's remainder at the floor names a third entry). It is judged against the floor of the
+  // model fitted so far, as the verdict is: against the nominal floor, what a right payload fit
+  // left (0.12 kg, identification hover) stayed significant, and a false hinge friction
+  // (p = 2e-9) and canard incidence were named after it. Each step's shares are of the nominal
+  // floor's excess left when it is taken: a second effect a hundred times smaller than the
+  // first (a gyro bias beside a payload: 0.5 % of the first excess, still 1.26x the floor at
+  // p = 4e-10) is named when it explains its own part.
   std::vector<double> ratio_now(C, 1.0);
   auto excess_now = [&] { return r_now.squaredNorm() - floor_ss; };
   auto significant_now = [&] { return f_test_p(ss_against(r_now, ratio_now) / floor_ss, n_eff_stack, n_eff_floor) < alpha; };
