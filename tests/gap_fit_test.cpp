@@ -2,7 +2,7 @@
 // a linear model with white noise gives the least-squares estimate (to 1 % of its sigma) and its textbook covariance
 // sigma^2 (A'A)^-1; a bound holds; the speculative Jacobian (run beside a trial step when the
 // threads are idle) changes the replays run, never the solver's path; a failing replay at the
-// start is an error with the replay's message.
+// start is an error with the replay's message; the stopping rule uses the reported sigma.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -116,6 +116,25 @@ TEST(GapFit, SpeculativeJacobianNeverChangesThePath) {
   EXPECT_NEAR(one.theta[1], 0.3, 1e-4);
   EXPECT_EQ(one.evaluations, calls1.load());
   EXPECT_EQ(two.evaluations, calls2.load());
+}
+
+// The uncertainty the stopping rule compares a step with is the one the fit reports: on the
+// linear case, fit_sigma of the Jacobian A and the final cost equals FitResult::sigma. A step
+// stops the fit only if every component is below kStepInSigmas of its sigma, and never where
+// the residual is explained exactly (sigma 0).
+TEST(GapFit, TheStoppingRuleUsesTheReportedUncertainty) {
+  const Eigen::Vector3d truth(0.8, -1.5, 2.0);
+  const LinearCase c = linear_case(2000, truth, 1.0, 5);
+  std::atomic<int> calls{0};
+  const FitProblem p = problem_for(c, &calls, 2);
+  const FitResult f = fit_parameters(p);
+  const std::vector<double> sigma = fit_sigma(-c.A, f.cost_final, p);
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(sigma[j], f.sigma[j], 1e-9 * f.sigma[j]) << j;
+  const double s = kStepInSigmas;
+  EXPECT_TRUE(step_within_uncertainty({0.9 * s * sigma[0], -0.9 * s * sigma[1], 0.0}, sigma));
+  EXPECT_FALSE(step_within_uncertainty({0.9 * s * sigma[0], -1.1 * s * sigma[1], 0.0}, sigma));
+  EXPECT_FALSE(step_within_uncertainty({1e-12}, {0.0}));
+  EXPECT_FALSE(step_within_uncertainty({}, {}));
 }
 
 TEST(GapFit, FailingReplayAtTheStartIsAnErrorWithItsMessage) {

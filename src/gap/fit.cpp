@@ -5,9 +5,11 @@
 #include <Eigen/Dense>
 
 #include <atomic>
+#include <cmath>
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <stdexcept>
 
 #include "stand/parallel_jobs.h"
@@ -71,7 +73,7 @@ class ReplayCost final : public ceres::CostFunction {
       return nullptr;
     }
     if (!cached) {
-      if (cache_.size() >= 4) cache_.erase(cache_.begin());
+      if (cache_.size() >= 8) cache_.erase(cache_.begin());
       cache_.push_back({theta, r[0], Eigen::MatrixXd()});
       cached = &cache_.back();
     }
@@ -94,6 +96,14 @@ class ReplayCost final : public ceres::CostFunction {
     return true;
   }
 
+  // theta's Jacobian if it has been run (empty otherwise); never runs a replay.
+  Eigen::MatrixXd jacobian_at(const std::vector<double>& theta) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& c : cache_)
+      if (c.theta == theta) return c.J;
+    return {};
+  }
+
   void set_residual_size(int n) { set_num_residuals(n); }
   const std::string& error() const { return error_; }
   Eigen::MatrixXd last_jacobian() const { std::lock_guard<std::mutex> lock(mutex_); return last_jacobian_; }
@@ -108,7 +118,54 @@ class ReplayCost final : public ceres::CostFunction {
   mutable Eigen::MatrixXd last_jacobian_;
 };
 
+// The residual's variance per unit of its floor at cost 0.5 |r|^2, with k parameters fitted
+// from `rows` residuals, times the autocorrelation inflation: what scales (J'J)^-1.
+double covariance_scale(double cost, int k, double rows, const FitProblem& p) {
+  const double floor_ss = p.floor_ss > 0 ? p.floor_ss : rows;
+  return (p.known_scale ? 1.0 : 2 * cost / std::max(1.0, floor_ss - k)) * p.kappa;
+}
+
+// Stops the solver at an accepted step within the uncertainty (step_within_uncertainty), its
+// sigma from the Jacobian at the new point (run before callbacks, so in the cache).
+class StopWithinUncertainty final : public ceres::IterationCallback {
+ public:
+  StopWithinUncertainty(const ReplayCost& cost, const FitProblem& p, const std::vector<double>& theta)
+      : cost_(cost), p_(p), theta_(theta), previous_(theta) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    if (s.iteration == 0 || !s.step_is_successful) return ceres::SOLVER_CONTINUE;
+    const Eigen::MatrixXd J = cost_.jacobian_at(theta_);
+    const std::vector<double> step_from = previous_;
+    previous_ = theta_;
+    if (J.cols() != static_cast<Eigen::Index>(theta_.size())) return ceres::SOLVER_CONTINUE;
+    std::vector<double> step(theta_.size());
+    for (std::size_t c = 0; c < theta_.size(); ++c) step[c] = theta_[c] - step_from[c];
+    std::vector<double> sigma = fit_sigma(J, s.cost, p_);
+    for (std::size_t c = 0; c < p_.sigma_floor.size() && c < sigma.size(); ++c) sigma[c] = std::max(sigma[c], p_.sigma_floor[c]);
+    return step_within_uncertainty(step, sigma) ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const ReplayCost& cost_;
+  const FitProblem& p_;
+  const std::vector<double>& theta_;  // the solver's parameter block, updated every iteration
+  std::vector<double> previous_;
+};
+
 }  // namespace
+
+std::vector<double> fit_sigma(const Eigen::MatrixXd& J, double cost, const FitProblem& p) {
+  const Eigen::MatrixXd cov = (J.transpose() * J).completeOrthogonalDecomposition().pseudoInverse() *
+                              covariance_scale(cost, static_cast<int>(J.cols()), static_cast<double>(J.rows()), p);
+  std::vector<double> sigma(static_cast<std::size_t>(J.cols()));
+  for (Eigen::Index c = 0; c < J.cols(); ++c) sigma[static_cast<std::size_t>(c)] = std::sqrt(std::max(0.0, cov(c, c)));
+  return sigma;
+}
+
+bool step_within_uncertainty(const std::vector<double>& step, const std::vector<double>& sigma) {
+  for (std::size_t c = 0; c < step.size(); ++c)
+    if (!(std::fabs(step[c]) < kStepInSigmas * sigma.at(c))) return false;
+  return !step.empty();
+}
 
 FitResult fit_parameters(const FitProblem& p) {
   const int k = static_cast<int>(p.start.size());
@@ -137,13 +194,19 @@ FitResult fit_parameters(const FitProblem& p) {
   options.parameter_tolerance = 1e-4;
   options.num_threads = 1;  // the replays inside an evaluation are what runs in parallel
   options.logging_type = ceres::SILENT;
+  StopWithinUncertainty stop(*cost, p, theta);
+  options.callbacks.push_back(&stop);
+  options.update_state_every_iteration = true;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   out.theta = theta;
   out.cost_final = summary.final_cost;
   out.iterations = static_cast<int>(summary.iterations.size());
-  out.converged = summary.termination_type == ceres::CONVERGENCE;
-  out.message = summary.message;
+  out.converged = summary.termination_type == ceres::CONVERGENCE || summary.termination_type == ceres::USER_SUCCESS;
+  out.message = summary.termination_type == ceres::USER_SUCCESS
+                    ? "the last step moved every parameter by less than " + std::to_string(kStepInSigmas).substr(0, 4) +
+                          " of its 1-sigma uncertainty"
+                    : summary.message;
 
   // Covariance at the estimate: Ceres's (J'J)^-1 (one more Jacobian evaluation), else the
   // pseudo-inverse from the last Jacobian the solver saw.
@@ -159,10 +222,7 @@ FitResult fit_parameters(const FitProblem& p) {
     const Eigen::MatrixXd J = cost->last_jacobian();
     if (J.rows() > 0) cov = (J.transpose() * J).completeOrthogonalDecomposition().pseudoInverse();
   }
-  const double n = static_cast<double>(r0.size());
-  const double floor_ss = p.floor_ss > 0 ? p.floor_ss : n;
-  const double variance = p.known_scale ? 1.0 : 2 * out.cost_final / std::max(1.0, floor_ss - k);  // per unit floor
-  out.covariance = cov * variance * p.kappa;
+  out.covariance = cov * covariance_scale(out.cost_final, k, static_cast<double>(r0.size()), p);
   out.sigma.resize(k);
   for (int c = 0; c < k; ++c) out.sigma[c] = std::sqrt(std::max(0.0, out.covariance(c, c)));
   out.evaluations = evaluations;

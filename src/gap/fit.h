@@ -19,6 +19,10 @@ using ResidualFunction = std::function<Eigen::VectorXd(const std::vector<double>
 struct FitProblem {
   std::vector<double> start, lo, hi;  // per component
   std::vector<double> step;           // forward-difference step per component (> 0)
+  // Optional, per component: a 1-sigma the caller knows the estimate has at least (gap: the
+  // spread of its noise-floor records' estimates, which the covariance does not see). The
+  // stopping rule (step_within_uncertainty) uses the larger of it and the fit's own.
+  std::vector<double> sigma_floor;
   ResidualFunction residual;
   double kappa = 1;                   // variance inflation of the residual (gap/selection.h)
   double floor_ss = 0;                // its expected sum of squares when the model is right
@@ -39,5 +43,18 @@ struct FitResult {
 };
 
 FitResult fit_parameters(const FitProblem& problem);
+
+// The 1-sigma uncertainty per component that a fit ending at Jacobian J and cost 0.5 |r|^2
+// states (FitResult::sigma).
+std::vector<double> fit_sigma(const Eigen::MatrixXd& J, double cost, const FitProblem& problem);
+
+// The fit stops once an accepted step moves every component by less than this share of its
+// 1-sigma uncertainty: further replays only polish digits the data cannot tell apart. A closed
+// loop's cost is rough at small scales; Ceres's relative tolerance (1e-4) let a payload fit
+// crawl 0.12350 -> 0.12353 -> 0.12356 -> 0.12359 kg, a replay round per step, against a 1-sigma
+// of 0.0059 kg (the floor records' spread; the covariance alone said 0.00026): 28 rounds, a
+// fifth of a whole gap run, after the answer was in.
+constexpr double kStepInSigmas = 0.1;
+bool step_within_uncertainty(const std::vector<double>& step, const std::vector<double>& sigma);
 
 }  // namespace hongsim::gap

@@ -20,6 +20,7 @@
 #include "gap/localise.h"
 #include "gap/metrics_gap.h"
 #include "gap/replay.h"
+#include "gap/scan_plan.h"
 #include "gap/scan_vertex.h"
 #include "gap/stand_experiment.h"
 #include "gap/statistics.h"
@@ -41,6 +42,7 @@ constexpr int kCoarseIterations = 12; // ... of a fit on the coarse channels alo
 constexpr int kMaxRivals = 2;        // further candidates a step may fit besides the linear best
 constexpr double kRivalShare = 0.8;  // ... if each explains this share of the best's, linearly
 constexpr int kScanPoints = 5;       // a scalar entry's range is probed at 6 points (ends included)
+constexpr std::size_t kFineScans = 4; // scanned entries whose scan is flown at all its points
 
 struct ChannelStats {
   double scale = 0;       // normalisation: the rms of a model-vs-model difference
@@ -127,6 +129,14 @@ EffectOverlay nominal_overlay(const GapOptions& o) {
 GapResult run_gap(const GapOptions& o) {
   if (!o.metrics.empty()) return run_metrics_gap(o);
   const auto wall_start = std::chrono::steady_clock::now();
+  // Wall time per phase, for gap.json: where the budget goes.
+  nlohmann::json phases = nlohmann::json::object();
+  auto phase_start = wall_start;
+  auto end_phase = [&](const std::string& name) {
+    const auto now = std::chrono::steady_clock::now();
+    phases[name] = phases.value(name, 0.0) + std::chrono::duration<double>(now - phase_start).count();
+    phase_start = now;
+  };
   if (o.out_dir.empty()) throw std::runtime_error("gap: no output directory");
   EffectLibrary lib = gap_library(o);
   const EffectOverlay model_overlay = nominal_overlay(o);
@@ -152,18 +162,19 @@ GapResult run_gap(const GapOptions& o) {
   // Probes of each component: a vector component (an offset, a wind, a bias) gets a secant point
   // half-way to each end of its range, and the one that explains more is used; a scalar entry can
   // act through a saturation or a threshold (a ground-effect loss, a lag, a deadband), so its
-  // range is scanned and the secant goes through the point that explains the residual best.
+  // range is scanned and the secant goes through the point that explains the residual best. The
+  // scan's fine points (gap/scan_plan.h) are flown later, for the best scanned entries only.
   struct Probe { int k; double value; };
   std::vector<Probe> probes;
   std::vector<bool> scanned(P, false);
+  std::vector<std::vector<double>> fine_scan(P);
   for (int k = 0; k < P; ++k) {
     const Component& c = comps[k];
     scanned[k] = lib.entries[c.entry].fitted_size() == 1;
     if (scanned[k]) {
-      for (int i = 0; i <= kScanPoints; ++i) {
-        const double v = c.lo + (c.hi - c.lo) * i / kScanPoints;
-        if (std::fabs(v - c.baseline()) > 0.05 * (c.hi - c.lo)) probes.push_back({k, v});
-      }
+      ScanPlan plan = scan_plan(c.lo, c.hi, c.baseline(), kScanPoints);
+      for (double v : plan.coarse) probes.push_back({k, v});
+      fine_scan[k] = std::move(plan.fine);
     } else {
       // Both sides: a response can be even in the component (a vibration level grows with the
       // centre of mass's distance from the IMU either way), and a one-sided secant then points
@@ -186,14 +197,13 @@ GapResult run_gap(const GapOptions& o) {
 
   // 1. Compare. Runs, all in parallel: the nominal model (0), the noise floor's records made by
   // the nominal model with other seeds (1..kNullRecords), and the sensitivity probes.
-  const int n_runs = 1 + kNullRecords + static_cast<int>(probes.size());
   const int first_probe = 1 + kNullRecords;
+  int n_runs = first_probe + static_cast<int>(probes.size());  // grows by the fine scans
   std::vector<Eigen::MatrixXd> y(n_runs);        // model channels on the measured grid
   std::vector<io::FlightLog> null_records(kNullRecords);
   std::vector<std::string> run_error(n_runs);
   Experiment::ModelRun nominal_run;
-  Progress progress("hongsim gap: " + ex.kind() + " replays (nominal, floor, sensitivities)", n_runs, o.quiet);
-  run_parallel(n_runs, o.threads, [&](int i) {
+  auto fly = [&](int i) {
     const auto dir = work / std::to_string(i);
     try {
       if (i == 0) {
@@ -210,8 +220,15 @@ GapResult run_gap(const GapOptions& o) {
       if (i < first_probe) throw;
       run_error[i] = e.what();
     }
-    progress.advance();
-  });
+  };
+  {
+    Progress progress("hongsim gap: " + ex.kind() + " replays (nominal, floor, sensitivities)", n_runs, o.quiet);
+    run_parallel(n_runs, o.threads, [&](int i) {
+      fly(i);
+      progress.advance();
+    });
+  }
+  end_phase("nominal_floor_coarse_scans");
 
   // Noise floor per channel: the nominal model against records it made itself.
   std::vector<ChannelStats> st(C);
@@ -260,6 +277,39 @@ GapResult run_gap(const GapOptions& o) {
   // The floor's own degrees of freedom: every null pair counts.
   const double n_eff_floor = n_eff_stack * null_diffs.size();
   const double p_overall0 = f_test_p(ms0, n_eff_stack, n_eff_floor);
+
+  // The fine scans of the kFineScans scanned entries whose coarse scan explains the residual
+  // best (below the nominal model's cost): where a fit may start from a scan's vertex.
+  auto probe_cost_of = [&](std::size_t i) {
+    return (r0 - stack(rows_where(experiment_residual(ch, y[first_probe + i], y[0]), train), st)).squaredNorm() / floor_ss;
+  };
+  {
+    std::vector<std::pair<double, int>> best_coarse;  // (cost, component)
+    for (int k = 0; k < P; ++k) {
+      if (fine_scan[k].empty()) continue;
+      double best = ms0;
+      for (std::size_t i = 0; i < probes.size(); ++i)
+        if (probes[i].k == k && run_error[first_probe + i].empty()) best = std::min(best, probe_cost_of(i));
+      if (best < ms0) best_coarse.push_back({best, k});
+    }
+    std::sort(best_coarse.begin(), best_coarse.end());
+    const std::size_t first_fine = probes.size();
+    for (std::size_t n = 0; n < best_coarse.size() && n < kFineScans; ++n) {
+      const int k = best_coarse[n].second;
+      for (double v : fine_scan[k]) probes.push_back({k, v});
+      fine_scan[k].clear();  // flown: what is left in fine_scan was not
+    }
+    const int n_fine = static_cast<int>(probes.size() - first_fine);
+    n_runs += n_fine;
+    y.resize(n_runs);
+    run_error.resize(n_runs);
+    Progress progress("hongsim gap: " + ex.kind() + " replays (fine scans)", n_fine, o.quiet || n_fine == 0);
+    run_parallel(n_fine, o.threads, [&](int j) {
+      fly(first_probe + static_cast<int>(first_fine) + j);
+      progress.advance();
+    });
+  }
+  end_phase("fine_scans");
 
   // Per-channel significance (Bonferroni over the active channels) and whiteness.
   const double alpha = o.selection.alpha;
@@ -313,7 +363,7 @@ GapResult run_gap(const GapOptions& o) {
       failed_runs.push_back({{"parameter", c.label()}, {"value", pr.value}, {"error", run_error[first_probe + i]}});
       continue;
     }
-    probe_cost[i] = (r0 - stack(rows_where(experiment_residual(ch, y[first_probe + i], y[0]), train), st)).squaredNorm() / floor_ss;
+    probe_cost[i] = probe_cost_of(i);
     scans[c.label()].push_back({{"value", pr.value}, {"ms_over_floor", probe_cost[i]}});
     const int j = chosen_probe[pr.k];
     auto key = [&](std::size_t q) {  // improving probes first, by cost; then by nearness
@@ -347,6 +397,26 @@ GapResult run_gap(const GapOptions& o) {
   sp.kappa = kappa;
   sp.reference_excess = std::max(0.0, r0.squaredNorm() - floor_ss);
   const Screening screening = screen_entries(sp);
+
+  // Uncertainty. Ceres's covariance assumes the residual's correlation is what the weights say;
+  // the model's own noise realisation (one seed, like the measured flight's unknown one) acts
+  // through events (a lift-off a few ms earlier) that the weights do not see. So each floor record
+  // is fitted as if it were the measured flight (linearly, with the sensitivities): its
+  // estimate is pure noise, and the spread of those estimates is an empirical 1-sigma of the
+  // components `use_k` fitted together.
+  auto records_sigma = [&](const std::vector<int>& use_k) {
+    std::vector<double> sigma(use_k.size(), 0.0);
+    if (use_k.empty()) return sigma;
+    Eigen::MatrixXd S_use(sp.S.rows(), use_k.size());
+    for (std::size_t j = 0; j < use_k.size(); ++j) S_use.col(j) = sp.S.col(use_k[j]);
+    const auto qr = S_use.colPivHouseholderQr();
+    for (const auto& d : null_diffs) {
+      const Eigen::VectorXd dtheta = qr.solve(stack(d, st));
+      for (std::size_t j = 0; j < use_k.size(); ++j) sigma[j] += dtheta[j] * dtheta[j] / null_diffs.size();
+    }
+    for (double& v : sigma) v = std::sqrt(v);
+    return sigma;
+  };
 
   // 3-4. Name and add, alternating: a linear step names the entry that best explains the
   // residual left so far, then the named entries are fitted together with the simulator in
@@ -397,8 +467,10 @@ GapResult run_gap(const GapOptions& o) {
   auto fit_some = [&](const std::vector<int>& use_k, std::vector<double> theta, const std::vector<int>& free,
                       const std::vector<double>& start, int max_iterations, const std::vector<ChannelStats>& stats) {
     FitProblem fp;
+    const std::vector<double> sigma_known = records_sigma(use_k);
     for (std::size_t j = 0; j < free.size(); ++j) {
       const Component& c = comps[use_k[free[j]]];
+      fp.sigma_floor.push_back(sigma_known[free[j]]);
       fp.start.push_back(std::clamp(start[j], c.lo, c.hi));
       fp.lo.push_back(c.lo);
       fp.hi.push_back(c.hi);
@@ -552,7 +624,7 @@ GapResult run_gap(const GapOptions& o) {
           std::vector<ScanPoint> scan{{c.baseline(), ms0}};
           for (std::size_t i = 0; i < probes.size(); ++i)
             if (probes[i].k == k && run_error[first_probe + i].empty()) scan.push_back({probes[i].value, probe_cost[i]});
-          const double spacing = (c.hi - c.lo) / kScanPoints;
+          const double spacing = (c.hi - c.lo) / kScanPoints * (fine_scan[k].empty() ? 1 : 2);
           if (const auto vertex = scan_vertex(scan)) s = *vertex;
           else if (std::fabs(s - probes[best_probe].value) > spacing) s = probes[best_probe].value;
         }
@@ -602,8 +674,11 @@ GapResult run_gap(const GapOptions& o) {
     theta_fit = best->fitted.fit.theta;
     r_now = best->fitted.r;
     fitted_run = std::move(best->fitted.run);
+    end_phase("step_fits");
     ratio_now = fitted_floor_ratio(use, theta_fit, fitted_run, "step" + std::to_string(chosen.size()) + "_floor");
+    end_phase("step_floors");
   }
+  end_phase("step_fits");
   // The joint fit of everything named, to convergence (one entry whose step fit converged: that
   // fit was the joint one).
   if (chosen.size() > 1 || (!chosen.empty() && !fit.converged)) {
@@ -618,6 +693,7 @@ GapResult run_gap(const GapOptions& o) {
       fitted_run = std::move(joint.run);
     }
   }
+  end_phase("joint_fit");
   sp.groups = all_groups;
   sp.reference_excess = 0;  // the bootstrap's shares: of each question's own excess, as the steps'
   // Confidence: how often the bootstrap keeps each decision of the final model.
@@ -628,7 +704,9 @@ GapResult run_gap(const GapOptions& o) {
   const std::vector<double> confidence = bootstrap_confidence(sp, chosen, contribution, o.selection);
   const double ms1_nominal_floor = r_now.squaredNorm() / floor_ss;
   // What the fit leaves is judged against the fitted model's own floor (fitted_floor_ratio).
+  end_phase("bootstrap");
   const std::vector<double> floor_ratio = fitted_floor_ratio(use, theta_fit, fitted_run, "fitted_floor");
+  end_phase("fitted_floor");
   const double ms1 = ss_against(r_now, floor_ratio) / floor_ss;
   const double p_overall1 = f_test_p(ms1, n_eff_stack, n_eff_floor);
 
@@ -639,22 +717,7 @@ GapResult run_gap(const GapOptions& o) {
   else
     result.verdict = (p_overall1 < alpha && excess1 > o.unexplained_fraction * excess0) ? "unexplained" : "named";
 
-  // Uncertainty. Ceres's covariance assumes the residual's correlation is what the weights say;
-  // the model's own noise realisation (one seed, like the measured flight's unknown one) acts
-  // through events (a lift-off a few ms earlier) that the weights do not see. So each floor record
-  // is fitted as if it were the measured flight (linearly, with the sensitivities): its
-  // estimate is pure noise, and the spread of those estimates is an empirical 1-sigma.
-  std::vector<double> sigma_records(use.size(), 0.0);
-  if (!use.empty()) {
-    Eigen::MatrixXd S_use(sp.S.rows(), use.size());
-    for (std::size_t j = 0; j < use.size(); ++j) S_use.col(j) = sp.S.col(use[j]);
-    const auto qr = S_use.colPivHouseholderQr();
-    for (const auto& d : null_diffs) {
-      const Eigen::VectorXd dtheta = qr.solve(stack(d, st));
-      for (std::size_t j = 0; j < use.size(); ++j) sigma_records[j] += dtheta[j] * dtheta[j] / null_diffs.size();
-    }
-    for (double& v : sigma_records) v = std::sqrt(v);
-  }
+  const std::vector<double> sigma_records = records_sigma(use);
 
   // The named effects, their overlay (fitted components plus held parameters at the model's values).
   EffectOverlay fitted_overlay;
@@ -758,6 +821,7 @@ GapResult run_gap(const GapOptions& o) {
   const Eigen::MatrixXd after = experiment_residual(ch, y_test_meas, y_test_after);
   const Gap gap_before = gap_of(before, st, ch), gap_after = gap_of(after, st, ch);
   result.shrink = gap_before.excess > 0 ? 1 - gap_after.excess / gap_before.excess : 0.0;
+  end_phase("ranking_and_holdout");
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
   nlohmann::json j;
@@ -806,6 +870,7 @@ GapResult run_gap(const GapOptions& o) {
                  {"model_noise", o.model_noise}, {"grid_rate_hz", o.grid_rate_hz}, {"threads", o.threads}};
   for (const auto& f : o.model_overlays) j["inputs"]["model_overlays"].push_back(f.string());
   j["wall_s"] = result.wall_s;
+  j["wall_s_phases"] = phases;
   j["replays"] = n_runs + fit_replays;
   result.json = j;
   io::write_json(o.out_dir / "gap.json", j);
