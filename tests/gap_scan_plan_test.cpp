@@ -1,7 +1,7 @@
-// The two passes of a scalar entry's scan (src/gap/scan_plan.h): together they are the whole
-// evenly spaced scan less the baseline's point; the coarse pass keeps, on each side of the
-// baseline, the point nearest to it (the local slope) and the end (a threshold or a saturation
-// far out), and leaves out at most every second point.
+// The three passes of a scalar entry's scan (src/gap/scan_plan.h): together they are the whole
+// evenly spaced scan less the baseline's point; the first pass is the end on each side of the
+// baseline (a threshold or a saturation far out); the coarse pass adds the point nearest to it
+// (the local slope); the ends and the coarse pass leave out at most every second point.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,9 +17,10 @@ std::vector<double> sorted(std::vector<double> v) {
   return v;
 }
 
-TEST(ScanPlan, ABaselineAtTheLowEndIsScannedCoarselyAtItsNearestPointEveryOtherPointAndTheEnd) {
+TEST(ScanPlan, ABaselineAtTheLowEndIsScannedAtTheEndThenAtItsNearestPointAndEveryOtherPoint) {
   const ScanPlan p = scan_plan(0.0, 1.0, 0.0, 5);
-  EXPECT_EQ(sorted(p.coarse), (std::vector<double>{0.2, 0.6, 1.0}));
+  EXPECT_EQ(p.ends, (std::vector<double>{1.0}));
+  EXPECT_EQ(sorted(p.coarse), (std::vector<double>{0.2, 0.6}));
   EXPECT_EQ(sorted(p.fine), (std::vector<double>{0.4, 0.8}));
 }
 
@@ -32,15 +33,17 @@ TEST(ScanPlan, ABaselineInsideTheRangeIsScannedOnBothSides) {
       if (std::fabs(v[i] - want[i]) > 1e-12) return false;
     return true;
   };
-  EXPECT_TRUE(near(p.coarse, {-8, -1.6, 1.6, 8}));
+  EXPECT_TRUE(near(p.ends, {-8, 8}));
+  EXPECT_TRUE(near(p.coarse, {-1.6, 1.6}));
   EXPECT_TRUE(near(p.fine, {-4.8, 4.8}));
 }
 
-TEST(ScanPlan, TheTwoPassesAreTheWholeScanLessTheBaselinesPoint) {
+TEST(ScanPlan, TheThreePassesAreTheWholeScanLessTheBaselinesPoint) {
   for (double baseline : {0.0, 0.13, 0.4, 0.5, 0.77, 1.0})
     for (int intervals : {1, 2, 3, 5, 8}) {
       const ScanPlan p = scan_plan(0.0, 1.0, baseline, intervals);
-      std::vector<double> both = p.coarse;
+      std::vector<double> both = p.ends;
+      both.insert(both.end(), p.coarse.begin(), p.coarse.end());
       both.insert(both.end(), p.fine.begin(), p.fine.end());
       std::vector<double> whole;
       for (int i = 0; i <= intervals; ++i) {
@@ -48,11 +51,11 @@ TEST(ScanPlan, TheTwoPassesAreTheWholeScanLessTheBaselinesPoint) {
         if (std::fabs(v - baseline) > 0.05) whole.push_back(v);
       }
       EXPECT_EQ(sorted(both), whole) << baseline << " " << intervals;
-      EXPECT_LE(p.fine.size(), p.coarse.size()) << baseline << " " << intervals;
-      // The ends of the range are always flown coarsely, unless one is the baseline.
+      EXPECT_LE(p.fine.size(), p.ends.size() + p.coarse.size()) << baseline << " " << intervals;
+      // The ends of the range come first, unless one is the baseline.
       for (double end : {0.0, 1.0}) {
         if (std::fabs(end - baseline) <= 0.05) continue;
-        EXPECT_NE(std::find(p.coarse.begin(), p.coarse.end(), end), p.coarse.end()) << baseline << " " << intervals;
+        EXPECT_NE(std::find(p.ends.begin(), p.ends.end(), end), p.ends.end()) << baseline << " " << intervals;
       }
     }
 }

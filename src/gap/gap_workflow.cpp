@@ -163,17 +163,18 @@ GapResult run_gap(const GapOptions& o) {
   // half-way to each end of its range, and the one that explains more is used; a scalar entry can
   // act through a saturation or a threshold (a ground-effect loss, a lag, a deadband), so its
   // range is scanned and the secant goes through the point that explains the residual best. The
-  // scan's fine points (gap/scan_plan.h) are flown later, for the best scanned entries only.
+  // scan is flown in passes (gap/scan_plan.h): the ends first, the rest where they move the model.
   struct Probe { int k; double value; };
   std::vector<Probe> probes;
   std::vector<bool> scanned(P, false);
-  std::vector<std::vector<double>> fine_scan(P);
+  std::vector<std::vector<double>> coarse_scan(P), fine_scan(P);  // passes not flown yet
   for (int k = 0; k < P; ++k) {
     const Component& c = comps[k];
     scanned[k] = lib.entries[c.entry].fitted_size() == 1;
     if (scanned[k]) {
       ScanPlan plan = scan_plan(c.lo, c.hi, c.baseline(), kScanPoints);
-      for (double v : plan.coarse) probes.push_back({k, v});
+      for (double v : plan.ends) probes.push_back({k, v});
+      coarse_scan[k] = std::move(plan.coarse);
       fine_scan[k] = std::move(plan.fine);
     } else {
       // Both sides: a response can be even in the component (a vibration level grows with the
@@ -228,7 +229,19 @@ GapResult run_gap(const GapOptions& o) {
       progress.advance();
     });
   }
-  end_phase("nominal_floor_coarse_scans");
+  // Runs the probes added since `first_new` (a later pass of the scans).
+  auto fly_new_probes = [&](std::size_t first_new, const std::string& what) {
+    const int n_new = static_cast<int>(probes.size() - first_new);
+    n_runs += n_new;
+    y.resize(n_runs);
+    run_error.resize(n_runs);
+    Progress progress("hongsim gap: " + ex.kind() + " replays (" + what + ")", n_new, o.quiet || n_new == 0);
+    run_parallel(n_new, o.threads, [&](int j) {
+      fly(first_probe + static_cast<int>(first_new) + j);
+      progress.advance();
+    });
+  };
+  end_phase("nominal_floor_scan_ends");
 
   // Noise floor per channel: the nominal model against records it made itself.
   std::vector<ChannelStats> st(C);
@@ -278,11 +291,36 @@ GapResult run_gap(const GapOptions& o) {
   const double n_eff_floor = n_eff_stack * null_diffs.size();
   const double p_overall0 = f_test_p(ms0, n_eff_stack, n_eff_floor);
 
-  // The fine scans of the kFineScans scanned entries whose coarse scan explains the residual
-  // best (below the nominal model's cost): where a fit may start from a scan's vertex.
+  auto probe_change_of = [&](std::size_t i) {  // how far the probe moves the model, stacked
+    return stack(rows_where(experiment_residual(ch, y[first_probe + i], y[0]), train), st).squaredNorm();
+  };
   auto probe_cost_of = [&](std::size_t i) {
     return (r0 - stack(rows_where(experiment_residual(ch, y[first_probe + i], y[0]), train), st)).squaredNorm() / floor_ss;
   };
+  // The coarse scans of the entries whose range ends move the model by more than one effective
+  // sample's noise (kappa in the stack's units): below that, no setting of the entry can be told
+  // from noise on this record.
+  nlohmann::json scan_end_change = nlohmann::json::object();
+  {
+    std::vector<double> change(P, 0.0);
+    for (std::size_t i = 0; i < probes.size(); ++i)
+      if (scanned[probes[i].k] && run_error[first_probe + i].empty())
+        change[probes[i].k] = std::max(change[probes[i].k], probe_change_of(i));
+    const std::size_t first_coarse = probes.size();
+    for (int k = 0; k < P; ++k) {
+      if (!scanned[k]) continue;
+      scan_end_change[comps[k].label()] = change[k] / kappa;
+      if (change[k] > kappa)
+        for (double v : coarse_scan[k]) probes.push_back({k, v});
+      else
+        fine_scan[k].clear();  // not scanned further
+      coarse_scan[k].clear();
+    }
+    fly_new_probes(first_coarse, "coarse scans");
+  }
+  end_phase("coarse_scans");
+  // The fine scans of the kFineScans scanned entries whose scan explains the residual best
+  // (below the nominal model's cost): where a fit may start from a scan's vertex.
   {
     std::vector<std::pair<double, int>> best_coarse;  // (cost, component)
     for (int k = 0; k < P; ++k) {
@@ -294,20 +332,9 @@ GapResult run_gap(const GapOptions& o) {
     }
     std::sort(best_coarse.begin(), best_coarse.end());
     const std::size_t first_fine = probes.size();
-    for (std::size_t n = 0; n < best_coarse.size() && n < kFineScans; ++n) {
-      const int k = best_coarse[n].second;
-      for (double v : fine_scan[k]) probes.push_back({k, v});
-      fine_scan[k].clear();  // flown: what is left in fine_scan was not
-    }
-    const int n_fine = static_cast<int>(probes.size() - first_fine);
-    n_runs += n_fine;
-    y.resize(n_runs);
-    run_error.resize(n_runs);
-    Progress progress("hongsim gap: " + ex.kind() + " replays (fine scans)", n_fine, o.quiet || n_fine == 0);
-    run_parallel(n_fine, o.threads, [&](int j) {
-      fly(first_probe + static_cast<int>(first_fine) + j);
-      progress.advance();
-    });
+    for (std::size_t n = 0; n < best_coarse.size() && n < kFineScans; ++n)
+      for (double v : fine_scan[best_coarse[n].second]) probes.push_back({best_coarse[n].second, v});
+    fly_new_probes(first_fine, "fine scans");
   }
   end_phase("fine_scans");
 
@@ -529,6 +556,7 @@ GapResult run_gap(const GapOptions& o) {
   Experiment::ModelRun fitted_run = nominal_run;
   Eigen::VectorXd r_now = r0;
   std::vector<std::string> rejected;  // named by the linear step, refused by the simulator
+  nlohmann::json step_trials = nlohmann::json::array();  // every step fit, for gap.json
   const std::vector<std::vector<int>> all_groups = sp.groups;
   // The fitted model's own floor, per channel as a ratio to the nominal one (at least 1): a
   // named effect that pushes the closed loop towards an authority limit (a centre of mass 1.8 cm
@@ -573,6 +601,8 @@ GapResult run_gap(const GapOptions& o) {
   // first (a gyro bias beside a payload: 0.5 % of the first excess, still 1.26x the floor at
   // p = 4e-10) is named when it explains its own part.
   std::vector<double> ratio_now(C, 1.0);
+  std::vector<int> ratio_use;  // the model ratio_now is the floor of
+  std::vector<double> ratio_theta;
   auto excess_now = [&] { return r_now.squaredNorm() - floor_ss; };
   auto significant_now = [&] { return f_test_p(ss_against(r_now, ratio_now) / floor_ss, n_eff_stack, n_eff_floor) < alpha; };
   while (excess_now() > 0 && significant_now()) {
@@ -624,7 +654,16 @@ GapResult run_gap(const GapOptions& o) {
           std::vector<ScanPoint> scan{{c.baseline(), ms0}};
           for (std::size_t i = 0; i < probes.size(); ++i)
             if (probes[i].k == k && run_error[first_probe + i].empty()) scan.push_back({probes[i].value, probe_cost[i]});
-          const double spacing = (c.hi - c.lo) / kScanPoints * (fine_scan[k].empty() ? 1 : 2);
+          // The flown scan's spacing at its best point (not every pass need have run): the
+          // larger distance to its neighbours.
+          const double best_value = probes[best_probe].value;
+          double below = 0, above = 0;
+          for (const ScanPoint& q : scan) {
+            const double d = q.value - best_value;
+            if (d < 0 && (below == 0 || -d < below)) below = -d;
+            if (d > 0 && (above == 0 || d < above)) above = d;
+          }
+          const double spacing = std::max(below, above);
           if (const auto vertex = scan_vertex(scan)) s = *vertex;
           else if (std::fabs(s - probes[best_probe].value) > spacing) s = probes[best_probe].value;
         }
@@ -651,6 +690,17 @@ GapResult run_gap(const GapOptions& o) {
                        std::clamp(start[j], comps[use_next[free[j]]].lo, comps[use_next[free[j]]].hi), trial.fit.theta[free[j]]);
         std::fprintf(stderr, ")\n");
       }
+      {
+        nlohmann::json from = nlohmann::json::object(), to = nlohmann::json::object();
+        for (std::size_t j = 0; j < free.size(); ++j) {
+          const Component& c = comps[use_next[free[j]]];
+          from[c.label()] = std::clamp(start[j], c.lo, c.hi);
+          to[c.label()] = trial.fit.theta[free[j]];
+        }
+        step_trials.push_back({{"step", chosen_next.size()}, {"entry", lib.entries[cnd.entry].name}, {"start", from}, {"end", to},
+                               {"removed_share_of_excess", removed}, {"iterations", trial.fit.iterations},
+                               {"replays", trial.fit.evaluations}, {"stopped", trial.fit.message}});
+      }
       if (removed < o.selection.min_share) {
         rejected.push_back(lib.entries[cnd.entry].name);
         sp.groups[cnd.entry].clear();
@@ -676,6 +726,8 @@ GapResult run_gap(const GapOptions& o) {
     fitted_run = std::move(best->fitted.run);
     end_phase("step_fits");
     ratio_now = fitted_floor_ratio(use, theta_fit, fitted_run, "step" + std::to_string(chosen.size()) + "_floor");
+    ratio_use = use;
+    ratio_theta = theta_fit;
     end_phase("step_floors");
   }
   end_phase("step_fits");
@@ -705,7 +757,10 @@ GapResult run_gap(const GapOptions& o) {
   const double ms1_nominal_floor = r_now.squaredNorm() / floor_ss;
   // What the fit leaves is judged against the fitted model's own floor (fitted_floor_ratio).
   end_phase("bootstrap");
-  const std::vector<double> floor_ratio = fitted_floor_ratio(use, theta_fit, fitted_run, "fitted_floor");
+  // (The last step's, where the joint fit did not move the model.)
+  const std::vector<double> floor_ratio = use == ratio_use && theta_fit == ratio_theta
+                                              ? ratio_now
+                                              : fitted_floor_ratio(use, theta_fit, fitted_run, "fitted_floor");
   end_phase("fitted_floor");
   const double ms1 = ss_against(r_now, floor_ratio) / floor_ss;
   const double p_overall1 = f_test_p(ms1, n_eff_stack, n_eff_floor);
@@ -862,7 +917,9 @@ GapResult run_gap(const GapOptions& o) {
                 {"replays", fit_replays}, {"converged", fit.converged}, {"message", fit.message}};
   j["failed_replays"] = failed_runs;
   j["scans"] = scans;
+  j["scan_end_change"] = scan_end_change;  // per scanned entry, in effective samples' noise
   j["rejected_by_fit"] = rejected;
+  j["step_trials"] = step_trials;
   j["not_applicable"] = not_applicable;  // entries whose parameters this experiment's model lacks
   j["inputs"] = {{"measured", o.measured.string()}, {"scenario", o.scenario.string()},
                  {"stand_protocol", o.stand_protocol.string()}, {"compare", ex.kind() == "flight" ? o.compare : "stand replay"},
