@@ -120,8 +120,9 @@ TEST(GapFit, SpeculativeJacobianNeverChangesThePath) {
 
 // The uncertainty the stopping rule compares a step with is the one the fit reports: on the
 // linear case, fit_sigma of the Jacobian A and the final cost equals FitResult::sigma. A step
-// stops the fit only if every component is below kStepInSigmas of its sigma, and never where
-// the residual is explained exactly (sigma 0).
+// stops the fit only if every component is below kStepInSigmas of its sigma and the linear
+// model's remaining step below kRemainingInSigmas, and never where the residual is explained
+// exactly (sigma 0).
 TEST(GapFit, TheStoppingRuleUsesTheReportedUncertainty) {
   const Eigen::Vector3d truth(0.8, -1.5, 2.0);
   const LinearCase c = linear_case(2000, truth, 1.0, 5);
@@ -130,11 +131,14 @@ TEST(GapFit, TheStoppingRuleUsesTheReportedUncertainty) {
   const FitResult f = fit_parameters(p);
   const std::vector<double> sigma = fit_sigma(-c.A, f.cost_final, p);
   for (int j = 0; j < 3; ++j) EXPECT_NEAR(sigma[j], f.sigma[j], 1e-9 * f.sigma[j]) << j;
-  const double s = kStepInSigmas;
-  EXPECT_TRUE(step_within_uncertainty({0.9 * s * sigma[0], -0.9 * s * sigma[1], 0.0}, sigma));
-  EXPECT_FALSE(step_within_uncertainty({0.9 * s * sigma[0], -1.1 * s * sigma[1], 0.0}, sigma));
-  EXPECT_FALSE(step_within_uncertainty({1e-12}, {0.0}));
-  EXPECT_FALSE(step_within_uncertainty({}, {}));
+  const double s = kStepInSigmas, g = kRemainingInSigmas;
+  const std::vector<double> near{0.9 * g * sigma[0], 0.0, -0.9 * g * sigma[2]};
+  EXPECT_TRUE(step_within_uncertainty({0.9 * s * sigma[0], -0.9 * s * sigma[1], 0.0}, near, sigma));
+  EXPECT_FALSE(step_within_uncertainty({0.9 * s * sigma[0], -1.1 * s * sigma[1], 0.0}, near, sigma));
+  // A tiny step with the minimum still far (a collapsed trust region) does not stop the fit.
+  EXPECT_FALSE(step_within_uncertainty({0.0, 0.0, 0.0}, {0.0, 1.1 * g * sigma[1], 0.0}, sigma));
+  EXPECT_FALSE(step_within_uncertainty({1e-12}, {0.0}, {0.0}));
+  EXPECT_FALSE(step_within_uncertainty({}, {}, {}));
 }
 
 TEST(GapFit, FailingReplayAtTheStartIsAnErrorWithItsMessage) {

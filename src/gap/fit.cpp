@@ -4,11 +4,13 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <stdexcept>
 
@@ -96,12 +98,12 @@ class ReplayCost final : public ceres::CostFunction {
     return true;
   }
 
-  // theta's Jacobian if it has been run (empty otherwise); never runs a replay.
-  Eigen::MatrixXd jacobian_at(const std::vector<double>& theta) const {
+  // theta's point if its Jacobian has been run (nullopt otherwise); never runs a replay.
+  std::optional<Point> known_point(const std::vector<double>& theta) const {
     std::lock_guard<std::mutex> lock(mutex_);
     for (const auto& c : cache_)
-      if (c.theta == theta) return c.J;
-    return {};
+      if (c.theta == theta && c.J.cols() == static_cast<Eigen::Index>(theta.size())) return c;
+    return std::nullopt;
   }
 
   void set_residual_size(int n) { set_num_residuals(n); }
@@ -133,15 +135,21 @@ class StopWithinUncertainty final : public ceres::IterationCallback {
       : cost_(cost), p_(p), theta_(theta), previous_(theta) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
     if (s.iteration == 0 || !s.step_is_successful) return ceres::SOLVER_CONTINUE;
-    const Eigen::MatrixXd J = cost_.jacobian_at(theta_);
+    const std::optional<Point> here = cost_.known_point(theta_);
     const std::vector<double> step_from = previous_;
     previous_ = theta_;
-    if (J.cols() != static_cast<Eigen::Index>(theta_.size())) return ceres::SOLVER_CONTINUE;
-    std::vector<double> step(theta_.size());
-    for (std::size_t c = 0; c < theta_.size(); ++c) step[c] = theta_[c] - step_from[c];
-    std::vector<double> sigma = fit_sigma(J, s.cost, p_);
-    for (std::size_t c = 0; c < p_.sigma_floor.size() && c < sigma.size(); ++c) sigma[c] = std::max(sigma[c], p_.sigma_floor[c]);
-    return step_within_uncertainty(step, sigma) ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+    if (!here) return ceres::SOLVER_CONTINUE;
+    const std::size_t k = theta_.size();
+    // r(theta + d) ~ r + J d: the Gauss-Newton step -pinv(J) r, clipped to the bounds.
+    const Eigen::VectorXd gn = -here->J.completeOrthogonalDecomposition().solve(here->r);
+    std::vector<double> step(k), gauss_newton(k);
+    for (std::size_t c = 0; c < k; ++c) {
+      step[c] = theta_[c] - step_from[c];
+      gauss_newton[c] = std::clamp(theta_[c] + gn[static_cast<Eigen::Index>(c)], p_.lo[c], p_.hi[c]) - theta_[c];
+    }
+    std::vector<double> sigma = fit_sigma(here->J, s.cost, p_);
+    for (std::size_t c = 0; c < p_.sigma_floor.size() && c < k; ++c) sigma[c] = std::max(sigma[c], p_.sigma_floor[c]);
+    return step_within_uncertainty(step, gauss_newton, sigma) ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
   }
 
  private:
@@ -161,9 +169,11 @@ std::vector<double> fit_sigma(const Eigen::MatrixXd& J, double cost, const FitPr
   return sigma;
 }
 
-bool step_within_uncertainty(const std::vector<double>& step, const std::vector<double>& sigma) {
+bool step_within_uncertainty(const std::vector<double>& step, const std::vector<double>& gauss_newton_step,
+                             const std::vector<double>& sigma) {
   for (std::size_t c = 0; c < step.size(); ++c)
-    if (!(std::fabs(step[c]) < kStepInSigmas * sigma.at(c))) return false;
+    if (!(std::fabs(step[c]) < kStepInSigmas * sigma.at(c)) || !(std::fabs(gauss_newton_step.at(c)) < kRemainingInSigmas * sigma.at(c)))
+      return false;
   return !step.empty();
 }
 
@@ -205,7 +215,8 @@ FitResult fit_parameters(const FitProblem& p) {
   out.converged = summary.termination_type == ceres::CONVERGENCE || summary.termination_type == ceres::USER_SUCCESS;
   out.message = summary.termination_type == ceres::USER_SUCCESS
                     ? "the last step moved every parameter by less than " + std::to_string(kStepInSigmas).substr(0, 4) +
-                          " of its 1-sigma uncertainty"
+                          " of its 1-sigma uncertainty, and the linear model puts the minimum within " +
+                          std::to_string(kRemainingInSigmas).substr(0, 4)
                     : summary.message;
 
   // Covariance at the estimate: Ceres's (J'J)^-1 (one more Jacobian evaluation), else the

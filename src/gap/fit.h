@@ -48,13 +48,18 @@ FitResult fit_parameters(const FitProblem& problem);
 // states (FitResult::sigma).
 std::vector<double> fit_sigma(const Eigen::MatrixXd& J, double cost, const FitProblem& problem);
 
-// The fit stops once an accepted step moves every component by less than this share of its
-// 1-sigma uncertainty: further replays only polish digits the data cannot tell apart. A closed
-// loop's cost is rough at small scales; Ceres's relative tolerance (1e-4) let a payload fit
-// crawl 0.12350 -> 0.12353 -> 0.12356 -> 0.12359 kg, a replay round per step, against a 1-sigma
-// of 0.0059 kg (the floor records' spread; the covariance alone said 0.00026): 28 rounds, a
-// fifth of a whole gap run, after the answer was in.
+// The fit stops once an accepted step moves every component by less than kStepInSigmas of its
+// 1-sigma uncertainty, and the Gauss-Newton step from there (the local linear model's own
+// answer, within the bounds) is below kRemainingInSigmas: further replays only polish digits
+// the data cannot tell apart. A closed loop's cost is rough at small scales; Ceres's relative
+// tolerance (1e-4) let a payload fit crawl 0.12350 -> 0.12353 -> 0.12356 -> 0.12359 kg, a replay
+// round per step, each after a refused trial 0.0008 further (0.14 sigma), against a 1-sigma of
+// 0.0059 kg (the floor records' spread; the covariance alone said 0.00026): 28 rounds, a fifth
+// of a whole gap run, after the answer was in. The second condition keeps a tiny step that a
+// collapsed trust region forced, far from the minimum, from ending the fit.
 constexpr double kStepInSigmas = 0.1;
-bool step_within_uncertainty(const std::vector<double>& step, const std::vector<double>& sigma);
+constexpr double kRemainingInSigmas = 0.5;
+bool step_within_uncertainty(const std::vector<double>& step, const std::vector<double>& gauss_newton_step,
+                             const std::vector<double>& sigma);
 
 }  // namespace hongsim::gap
