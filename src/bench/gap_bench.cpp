@@ -1,12 +1,15 @@
 #include "bench/gap_bench.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <vector>
 #include <string>
 #include <unistd.h>
 
 #include "gap/effect_library.h"
 #include "gap/replay.h"
+#include "gap/scan_plan.h"
 #include "sim/model.h"
 #include "sim/scenario.h"
 
@@ -32,13 +35,27 @@ nlohmann::json bench_gap(double flight_s, int threads) {
   for (long k = 0; k < steps; ++k) mj_step(m.get(), d.get());
   const double bare_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   const gap::EffectLibrary lib = gap::load_library(gap::bundled_library_path());
-  // Sensitivity replays per entry as `gap` runs them: a scalar entry's range is scanned at 5-6
-  // points (5 counted), a vector entry gets a secant to each side per component.
+  // Sensitivity replays as `gap` flies them (gap/scan_plan.h): a scalar entry's range ends and
+  // coarse scan, the fine scans of the kFineScans entries with the most points (an upper bound:
+  // entries whose ends do not move the model are not scanned further); a vector entry a secant
+  // to each side per component.
   int components = 0, probes = 0;
+  std::vector<int> fine_points;
   for (const auto& e : lib.entries) {
     components += e.fitted_size();
-    probes += e.fitted_size() == 1 ? 5 : 2 * e.fitted_size();
+    if (e.fitted_size() != 1) {
+      probes += 2 * e.fitted_size();
+      continue;
+    }
+    for (const auto& p : e.parameters)
+      for (int c : p.fitted_components()) {
+        const gap::ScanPlan plan = gap::scan_plan(p.lo, p.hi, p.absent.at(c), gap::kScanIntervals);
+        probes += static_cast<int>(plan.ends.size() + plan.coarse.size());
+        fine_points.push_back(static_cast<int>(plan.fine.size()));
+      }
   }
+  std::sort(fine_points.rbegin(), fine_points.rend());
+  for (std::size_t i = 0; i < fine_points.size() && i < gap::kFineScans; ++i) probes += fine_points[i];
   const double per_sim_s = replay_s / flight_s;  // a replay's wall time per second of measured flight
   return {{"scenario", scenario_file.string()},
           {"flight_s", flight_s},

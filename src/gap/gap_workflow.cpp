@@ -41,8 +41,6 @@ constexpr int kStepIterations = 4;   // Ceres iterations of a stepwise step's fi
 constexpr int kCoarseIterations = 12; // ... of a fit on the coarse channels alone (replays are cheap there)
 constexpr int kMaxRivals = 2;        // further candidates a step may fit besides the linear best
 constexpr double kRivalShare = 0.8;  // ... if each explains this share of the best's, linearly
-constexpr int kScanPoints = 5;       // a scalar entry's range is probed at 6 points (ends included)
-constexpr std::size_t kFineScans = 4; // scanned entries whose scan is flown at all its points
 
 struct ChannelStats {
   double scale = 0;       // normalisation: the rms of a model-vs-model difference
@@ -172,7 +170,7 @@ GapResult run_gap(const GapOptions& o) {
     const Component& c = comps[k];
     scanned[k] = lib.entries[c.entry].fitted_size() == 1;
     if (scanned[k]) {
-      ScanPlan plan = scan_plan(c.lo, c.hi, c.baseline(), kScanPoints);
+      ScanPlan plan = scan_plan(c.lo, c.hi, c.baseline(), kScanIntervals);
       for (double v : plan.ends) probes.push_back({k, v});
       coarse_scan[k] = std::move(plan.coarse);
       fine_scan[k] = std::move(plan.fine);

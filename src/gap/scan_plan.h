@@ -9,9 +9,13 @@
 //   pays where a fit will start from it (its vertex, gap/scan_vertex.h); of the 24-entry hover
 //   library's 108 scan points, most show a cost far above the nominal model's, where a finer
 //   look changes nothing.
+#include <cstddef>
 #include <vector>
 
 namespace hongsim::gap {
+
+constexpr int kScanIntervals = 5;       // a scalar entry's scan: 6 points, ends included
+constexpr std::size_t kFineScans = 4;   // entries whose scan is flown at all its points
 
 struct ScanPlan {
   std::vector<double> ends;    // flown for every scanned entry
