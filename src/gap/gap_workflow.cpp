@@ -289,12 +289,11 @@ GapResult run_gap(const GapOptions& o) {
   const double n_eff_floor = n_eff_stack * null_diffs.size();
   const double p_overall0 = f_test_p(ms0, n_eff_stack, n_eff_floor);
 
-  auto probe_change_of = [&](std::size_t i) {  // how far the probe moves the model, stacked
-    return stack(rows_where(experiment_residual(ch, y[first_probe + i], y[0]), train), st).squaredNorm();
+  auto probe_delta = [&](std::size_t i) {  // how the probe moves the model, stacked like r0
+    return Eigen::VectorXd(stack(rows_where(experiment_residual(ch, y[first_probe + i], y[0]), train), st));
   };
-  auto probe_cost_of = [&](std::size_t i) {
-    return (r0 - stack(rows_where(experiment_residual(ch, y[first_probe + i], y[0]), train), st)).squaredNorm() / floor_ss;
-  };
+  auto probe_change_of = [&](std::size_t i) { return probe_delta(i).squaredNorm(); };
+  auto probe_cost_of = [&](std::size_t i) { return (r0 - probe_delta(i)).squaredNorm() / floor_ss; };
   // The coarse scans of the entries whose range ends move the model by more than one effective
   // sample's noise (kappa in the stack's units): below that, no setting of the entry can be told
   // from noise on this record.
@@ -403,7 +402,7 @@ GapResult run_gap(const GapOptions& o) {
     has_sensitivity[k] = true;
     // The model's sensitivity d y / d theta: r = y_meas - y(theta) ~ r0 - S dtheta, so the
     // least-squares fit of r0 by S gives the parameter change dtheta itself.
-    sp.S.col(k) = stack(rows_where(experiment_residual(ch, y[first_probe + i], y[0]), train), st) / (probes[i].value - comps[k].baseline());
+    sp.S.col(k) = probe_delta(static_cast<std::size_t>(i)) / (probes[i].value - comps[k].baseline());
   }
   sp.groups.assign(lib.entries.size(), {});
   for (int k = 0; k < P; ++k)
