@@ -2,7 +2,8 @@
 // a linear model with white noise gives the least-squares estimate (to 1 % of its sigma) and its textbook covariance
 // sigma^2 (A'A)^-1; a bound holds; the speculative Jacobian (run beside a trial step when the
 // threads are idle) changes the replays run, never the solver's path; a failing replay at the
-// start is an error with the replay's message; the stopping rule uses the reported sigma.
+// start is an error with the replay's message; the stopping rule uses the reported sigma; a fit
+// on a rough cost runs one replay round per iteration.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -122,7 +123,7 @@ TEST(GapFit, SpeculativeJacobianNeverChangesThePath) {
 // linear case, fit_sigma of the Jacobian A and the final cost equals FitResult::sigma. A step
 // stops the fit only if every component is below kStepInSigmas of its sigma and the linear
 // model's remaining step below kRemainingInSigmas, and never where the residual is explained
-// exactly (sigma 0).
+// exactly (sigma 0); a refused trial only if shorter than 2 kRemainingInSigmas of every sigma.
 TEST(GapFit, TheStoppingRuleUsesTheReportedUncertainty) {
   const Eigen::Vector3d truth(0.8, -1.5, 2.0);
   const LinearCase c = linear_case(2000, truth, 1.0, 5);
@@ -139,6 +140,42 @@ TEST(GapFit, TheStoppingRuleUsesTheReportedUncertainty) {
   EXPECT_FALSE(step_within_uncertainty({0.0, 0.0, 0.0}, {0.0, 1.1 * g * sigma[1], 0.0}, sigma));
   EXPECT_FALSE(step_within_uncertainty({1e-12}, {0.0}, {0.0}));
   EXPECT_FALSE(step_within_uncertainty({}, {}, {}));
+  // A refused trial ends the fit only if it was within 2 kRemainingInSigmas of every sigma.
+  EXPECT_TRUE(refused_trial_within_uncertainty({1.9 * g * sigma[0], 0.0, -1.9 * g * sigma[2]}, sigma));
+  EXPECT_FALSE(refused_trial_within_uncertainty({1.9 * g * sigma[0], 2.1 * g * sigma[1], 0.0}, sigma));
+  EXPECT_FALSE(refused_trial_within_uncertainty({}, {}));
+}
+
+// A replay's cost is rough at small scales (a closed loop: every change moves the whole
+// trajectory). On such a cost a bounded fit costs one replay round per iteration: the trust
+// region refuses a bad trial and shrinks; no line search asks for gradients along it (Ceres's
+// projected line search cost a 1-parameter gap fit 22 replays for 2 steps).
+TEST(GapFit, ABoundedFitOnARoughCostRunsOneReplayRoundPerIteration) {
+  const int rows = 300;
+  std::atomic<int> calls{0};
+  FitProblem p;
+  p.start = {0.2};
+  p.lo = {0.0};
+  p.hi = {1.0};
+  p.step = {0.02};
+  p.threads = 2;  // a trial point and its perturbed point run side by side: 2 replays a round
+  p.max_iterations = 12;
+  p.floor_ss = rows;
+  p.residual = [&calls, rows](const std::vector<double>& th) {
+    ++calls;
+    Eigen::VectorXd r(rows);
+    for (int i = 0; i < rows; ++i)
+      r[i] = 3.0 * (th[0] - 0.62) * std::sin(0.05 * i) + 0.01 * std::sin(400.0 * th[0] + i);
+    return r;
+  };
+  const FitResult f = fit_parameters(p);
+  EXPECT_LT(f.cost_final, f.cost_start);
+  EXPECT_NEAR(f.theta[0], 0.62, 0.05);
+  EXPECT_EQ(f.evaluations, calls.load());
+  // Ceres counts the iterations it reports; the last trial, the one that meets a tolerance, is
+  // not among them: a round more.
+  EXPECT_LE(f.evaluations, 2 * (f.iterations + 1)) << f.message;
+  EXPECT_TRUE(f.converged) << f.message;  // a refused trial within the noise ends it (step_within_uncertainty)
 }
 
 TEST(GapFit, FailingReplayAtTheStartIsAnErrorWithItsMessage) {

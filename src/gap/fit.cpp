@@ -45,6 +45,7 @@ class ReplayCost final : public ceres::CostFunction {
   const Point* point(const std::vector<double>& theta, bool want_jacobian) const {
     const int k = static_cast<int>(theta.size());
     std::lock_guard<std::mutex> lock(mutex_);
+    if (!want_jacobian) last_trial_ = theta;  // Ceres asks for a residual alone at a trial point only
     Point* cached = nullptr;
     for (auto& c : cache_)
       if (c.theta == theta) cached = &c;
@@ -106,6 +107,8 @@ class ReplayCost final : public ceres::CostFunction {
     return std::nullopt;
   }
 
+  // The point of the last trial step (empty before the first).
+  std::vector<double> last_trial() const { std::lock_guard<std::mutex> lock(mutex_); return last_trial_; }
   void set_residual_size(int n) { set_num_residuals(n); }
   const std::string& error() const { return error_; }
   Eigen::MatrixXd last_jacobian() const { std::lock_guard<std::mutex> lock(mutex_); return last_jacobian_; }
@@ -118,6 +121,7 @@ class ReplayCost final : public ceres::CostFunction {
   mutable std::deque<Point> cache_;  // the last few points (a deque: references stay valid); J empty where not run
   mutable std::string error_;
   mutable Eigen::MatrixXd last_jacobian_;
+  mutable std::vector<double> last_trial_;
 };
 
 // The residual's variance per unit of its floor at cost 0.5 |r|^2, with k parameters fitted
@@ -127,36 +131,53 @@ double covariance_scale(double cost, int k, double rows, const FitProblem& p) {
   return (p.known_scale ? 1.0 : 2 * cost / std::max(1.0, floor_ss - k)) * p.kappa;
 }
 
-// Stops the solver at an accepted step within the uncertainty (step_within_uncertainty), its
-// sigma from the Jacobian at the new point (run before callbacks, so in the cache).
+// Stops the solver once the data cannot tell its next point from this one (gap/fit.h:
+// step_within_uncertainty, refused_trial_within_uncertainty), with sigma and the Gauss-Newton
+// step from the Jacobian at the current point (run before callbacks, so in the cache).
 class StopWithinUncertainty final : public ceres::IterationCallback {
  public:
   StopWithinUncertainty(const ReplayCost& cost, const FitProblem& p, const std::vector<double>& theta)
       : cost_(cost), p_(p), theta_(theta), previous_(theta) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
-    if (s.iteration == 0 || !s.step_is_successful) return ceres::SOLVER_CONTINUE;
+    if (s.iteration == 0 || !s.step_is_valid) return ceres::SOLVER_CONTINUE;
     const std::optional<Point> here = cost_.known_point(theta_);
     const std::vector<double> step_from = previous_;
     previous_ = theta_;
     if (!here) return ceres::SOLVER_CONTINUE;
     const std::size_t k = theta_.size();
+    std::vector<double> sigma = fit_sigma(here->J, 0.5 * here->r.squaredNorm(), p_);
+    for (std::size_t c = 0; c < p_.sigma_floor.size() && c < k; ++c) sigma[c] = std::max(sigma[c], p_.sigma_floor[c]);
     // r(theta + d) ~ r + J d: the Gauss-Newton step -pinv(J) r, clipped to the bounds.
     const Eigen::VectorXd gn = -here->J.completeOrthogonalDecomposition().solve(here->r);
-    std::vector<double> step(k), gauss_newton(k);
+    std::vector<double> step(k, 0.0), gauss_newton(k), trial(k, 0.0);
+    const std::vector<double> trial_point = cost_.last_trial();
     for (std::size_t c = 0; c < k; ++c) {
-      step[c] = theta_[c] - step_from[c];
+      if (s.step_is_successful) step[c] = theta_[c] - step_from[c];  // a refused trial moves nothing
       gauss_newton[c] = std::clamp(theta_[c] + gn[static_cast<Eigen::Index>(c)], p_.lo[c], p_.hi[c]) - theta_[c];
+      if (trial_point.size() == k) trial[c] = trial_point[c] - theta_[c];
     }
-    std::vector<double> sigma = fit_sigma(here->J, s.cost, p_);
-    for (std::size_t c = 0; c < p_.sigma_floor.size() && c < k; ++c) sigma[c] = std::max(sigma[c], p_.sigma_floor[c]);
-    return step_within_uncertainty(step, gauss_newton, sigma) ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+    auto sigmas = [](double x) { return std::to_string(x).substr(0, 4) + " of every parameter's 1-sigma uncertainty"; };
+    if (step_within_uncertainty(step, gauss_newton, sigma)) {
+      reason_ = s.step_is_successful ? "the last step moved every parameter by less than " + sigmas(kStepInSigmas) +
+                                           ", and the linear model puts the minimum within " + sigmas(kRemainingInSigmas)
+                                     : "a trial step was refused where the linear model puts the minimum within " + sigmas(kRemainingInSigmas);
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
+    if (!s.step_is_successful && refused_trial_within_uncertainty(trial, sigma)) {
+      reason_ = "a trial step within " + sigmas(2 * kRemainingInSigmas) + " was refused: along it the minimum lies within " +
+                sigmas(kRemainingInSigmas);
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
+    return ceres::SOLVER_CONTINUE;
   }
+  const std::string& reason() const { return reason_; }
 
  private:
   const ReplayCost& cost_;
   const FitProblem& p_;
   const std::vector<double>& theta_;  // the solver's parameter block, updated every iteration
   std::vector<double> previous_;
+  std::string reason_;
 };
 
 }  // namespace
@@ -175,6 +196,12 @@ bool step_within_uncertainty(const std::vector<double>& step, const std::vector<
     if (!(std::fabs(step[c]) < kStepInSigmas * sigma.at(c)) || !(std::fabs(gauss_newton_step.at(c)) < kRemainingInSigmas * sigma.at(c)))
       return false;
   return !step.empty();
+}
+
+bool refused_trial_within_uncertainty(const std::vector<double>& trial_step, const std::vector<double>& sigma) {
+  for (std::size_t c = 0; c < trial_step.size(); ++c)
+    if (!(std::fabs(trial_step[c]) < 2 * kRemainingInSigmas * sigma.at(c))) return false;
+  return !trial_step.empty();
 }
 
 FitResult fit_parameters(const FitProblem& p) {
@@ -203,6 +230,11 @@ FitResult fit_parameters(const FitProblem& p) {
   options.function_tolerance = 1e-4;
   options.parameter_tolerance = 1e-4;
   options.num_threads = 1;  // the replays inside an evaluation are what runs in parallel
+  // No projected line search on the bounded problem: it asks for the gradient (k + 1 replays) at
+  // every trial length and, on a cost as rugged as a replay's, backtracks a refused step down to
+  // nothing (a 1-parameter fit: 22 replays for 2 steps). The trust region already refuses and
+  // shrinks; Plus() keeps the step inside the bounds.
+  options.max_num_line_search_step_size_iterations = 0;
   options.logging_type = ceres::SILENT;
   StopWithinUncertainty stop(*cost, p, theta);
   options.callbacks.push_back(&stop);
@@ -213,11 +245,7 @@ FitResult fit_parameters(const FitProblem& p) {
   out.cost_final = summary.final_cost;
   out.iterations = static_cast<int>(summary.iterations.size());
   out.converged = summary.termination_type == ceres::CONVERGENCE || summary.termination_type == ceres::USER_SUCCESS;
-  out.message = summary.termination_type == ceres::USER_SUCCESS
-                    ? "the last step moved every parameter by less than " + std::to_string(kStepInSigmas).substr(0, 4) +
-                          " of its 1-sigma uncertainty, and the linear model puts the minimum within " +
-                          std::to_string(kRemainingInSigmas).substr(0, 4)
-                    : summary.message;
+  out.message = summary.termination_type == ceres::USER_SUCCESS ? stop.reason() : summary.message;
 
   // Covariance at the estimate: Ceres's (J'J)^-1 (one more Jacobian evaluation), else the
   // pseudo-inverse from the last Jacobian the solver saw.

@@ -48,18 +48,28 @@ FitResult fit_parameters(const FitProblem& problem);
 // states (FitResult::sigma).
 std::vector<double> fit_sigma(const Eigen::MatrixXd& J, double cost, const FitProblem& problem);
 
-// The fit stops once an accepted step moves every component by less than kStepInSigmas of its
-// 1-sigma uncertainty, and the Gauss-Newton step from there (the local linear model's own
-// answer, within the bounds) is below kRemainingInSigmas: further replays only polish digits
-// the data cannot tell apart. A closed loop's cost is rough at small scales; Ceres's relative
-// tolerance (1e-4) let a payload fit crawl 0.12350 -> 0.12353 -> 0.12356 -> 0.12359 kg, a replay
-// round per step, each after a refused trial 0.0008 further (0.14 sigma), against a 1-sigma of
-// 0.0059 kg (the floor records' spread; the covariance alone said 0.00026): 28 rounds, a fifth
-// of a whole gap run, after the answer was in. The second condition keeps a tiny step that a
-// collapsed trust region forced, far from the minimum, from ending the fit.
+// The fit stops where the data cannot tell its next point from this one. A closed loop's cost
+// is rough at small scales; Ceres's relative tolerance (1e-4) let a payload fit crawl 0.12350 ->
+// 0.12353 -> 0.12356 -> 0.12359 kg, a replay round per step, against a 1-sigma of 0.0059 kg (the
+// floor records' spread; the covariance alone said 0.00026): 28 rounds, a fifth of a whole gap
+// run, after the answer was in.
+//
+// It stops once an iteration moves every component by less than kStepInSigmas of its 1-sigma
+// uncertainty (an accepted step that short, or a refused trial, which moves nothing) and the
+// Gauss-Newton step from there (the local linear model's own answer, within the bounds) is
+// below kRemainingInSigmas. The second condition keeps a tiny step that a collapsed trust
+// region forced, far from the minimum, from ending the fit.
 constexpr double kStepInSigmas = 0.1;
 constexpr double kRemainingInSigmas = 0.5;
 bool step_within_uncertainty(const std::vector<double>& step, const std::vector<double>& gauss_newton_step,
                              const std::vector<double>& sigma);
+
+// It also stops once a trial step shorter than 2 kRemainingInSigmas of every component's sigma
+// is refused: a cost that rises from the current point to the trial, in a descent direction,
+// has its minimum along that line within half the trial (a parabola's), so within
+// kRemainingInSigmas. The linear model is no help there: from a forward difference on the rough
+// cost, the 20 s budget case's payload fit, at its minimum after one step, kept a Gauss-Newton
+// step of 0.61 sigma and refused it 3 times (each a replay round) to its iteration limit.
+bool refused_trial_within_uncertainty(const std::vector<double>& trial_step, const std::vector<double>& sigma);
 
 }  // namespace hongsim::gap
