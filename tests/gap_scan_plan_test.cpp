@@ -1,7 +1,7 @@
-// The three passes of a scalar entry's scan (src/gap/scan_plan.h): together they are the whole
-// evenly spaced scan less the baseline's point; the first pass is the end on each side of the
-// baseline (a threshold or a saturation far out); the coarse pass adds the point nearest to it
-// (the local slope); the ends and the coarse pass leave out at most every second point.
+// The passes of a scalar entry's scan (src/gap/scan_plan.h): together they are the whole evenly
+// spaced scan less the baseline's point; the first pass is the end on each side of the baseline
+// (a threshold or a saturation far out); the next the point nearest to it on each side (the local
+// slope); the ends, the nearest points and the coarse pass leave out at most every second point.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,7 +20,8 @@ std::vector<double> sorted(std::vector<double> v) {
 TEST(ScanPlan, ABaselineAtTheLowEndIsScannedAtTheEndThenAtItsNearestPointAndEveryOtherPoint) {
   const ScanPlan p = scan_plan(0.0, 1.0, 0.0, 5);
   EXPECT_EQ(p.ends, (std::vector<double>{1.0}));
-  EXPECT_EQ(sorted(p.coarse), (std::vector<double>{0.2, 0.6}));
+  EXPECT_EQ(p.nearest, (std::vector<double>{0.2}));
+  EXPECT_EQ(p.coarse, (std::vector<double>{0.6}));
   EXPECT_EQ(sorted(p.fine), (std::vector<double>{0.4, 0.8}));
 }
 
@@ -34,15 +35,17 @@ TEST(ScanPlan, ABaselineInsideTheRangeIsScannedOnBothSides) {
     return true;
   };
   EXPECT_TRUE(near(p.ends, {-8, 8}));
-  EXPECT_TRUE(near(p.coarse, {-1.6, 1.6}));
+  EXPECT_TRUE(near(p.nearest, {-1.6, 1.6}));
+  EXPECT_TRUE(p.coarse.empty());
   EXPECT_TRUE(near(p.fine, {-4.8, 4.8}));
 }
 
-TEST(ScanPlan, TheThreePassesAreTheWholeScanLessTheBaselinesPoint) {
+TEST(ScanPlan, ThePassesAreTheWholeScanLessTheBaselinesPoint) {
   for (double baseline : {0.0, 0.13, 0.4, 0.5, 0.77, 1.0})
     for (int intervals : {1, 2, 3, 5, 8}) {
       const ScanPlan p = scan_plan(0.0, 1.0, baseline, intervals);
       std::vector<double> both = p.ends;
+      both.insert(both.end(), p.nearest.begin(), p.nearest.end());
       both.insert(both.end(), p.coarse.begin(), p.coarse.end());
       both.insert(both.end(), p.fine.begin(), p.fine.end());
       std::vector<double> whole;
@@ -51,7 +54,8 @@ TEST(ScanPlan, TheThreePassesAreTheWholeScanLessTheBaselinesPoint) {
         if (std::fabs(v - baseline) > 0.05) whole.push_back(v);
       }
       EXPECT_EQ(sorted(both), whole) << baseline << " " << intervals;
-      EXPECT_LE(p.fine.size(), p.ends.size() + p.coarse.size()) << baseline << " " << intervals;
+      EXPECT_LE(p.fine.size(), p.ends.size() + p.nearest.size() + p.coarse.size()) << baseline << " " << intervals;
+      EXPECT_LE(p.nearest.size(), p.ends.size()) << baseline << " " << intervals;  // one per side at most
       // The ends of the range come first, unless one is the baseline.
       for (double end : {0.0, 1.0}) {
         if (std::fabs(end - baseline) <= 0.05) continue;

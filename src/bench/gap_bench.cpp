@@ -35,10 +35,10 @@ nlohmann::json bench_gap(double flight_s, int threads) {
   for (long k = 0; k < steps; ++k) mj_step(m.get(), d.get());
   const double bare_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   const gap::EffectLibrary lib = gap::load_library(gap::bundled_library_path());
-  // Sensitivity replays as `gap` flies them (gap/scan_plan.h): a scalar entry's range ends and
-  // coarse scan, the fine scans of the kFineScans entries with the most points (an upper bound:
-  // entries whose ends do not move the model are not scanned further); a vector entry a secant
-  // to each side per component.
+  // Sensitivity replays as `gap` flies them (gap/scan_plan.h): a scalar entry's range ends, its
+  // points next to the baseline and coarse scan, the fine scans of the kFineScans entries with the
+  // most points (an upper bound: entries whose ends do not move the model are not scanned further,
+  // nor the sides where nothing improves); a vector entry a secant to each side per component.
   int components = 0, probes = 0;
   std::vector<int> fine_points;
   for (const auto& e : lib.entries) {
@@ -50,7 +50,7 @@ nlohmann::json bench_gap(double flight_s, int threads) {
     for (const auto& p : e.parameters)
       for (int c : p.fitted_components()) {
         const gap::ScanPlan plan = gap::scan_plan(p.lo, p.hi, p.absent.at(c), gap::kScanIntervals);
-        probes += static_cast<int>(plan.ends.size() + plan.coarse.size());
+        probes += static_cast<int>(plan.ends.size() + plan.nearest.size() + plan.coarse.size());
         fine_points.push_back(static_cast<int>(plan.fine.size()));
       }
   }

@@ -165,13 +165,14 @@ GapResult run_gap(const GapOptions& o) {
   struct Probe { int k; double value; };
   std::vector<Probe> probes;
   std::vector<bool> scanned(P, false);
-  std::vector<std::vector<double>> coarse_scan(P), fine_scan(P);  // passes not flown yet
+  std::vector<std::vector<double>> nearest_scan(P), coarse_scan(P), fine_scan(P);  // passes not flown yet
   for (int k = 0; k < P; ++k) {
     const Component& c = comps[k];
     scanned[k] = lib.entries[c.entry].fitted_size() == 1;
     if (scanned[k]) {
       ScanPlan plan = scan_plan(c.lo, c.hi, c.baseline(), kScanIntervals);
       for (double v : plan.ends) probes.push_back({k, v});
+      nearest_scan[k] = std::move(plan.nearest);
       coarse_scan[k] = std::move(plan.coarse);
       fine_scan[k] = std::move(plan.fine);
     } else {
@@ -294,23 +295,43 @@ GapResult run_gap(const GapOptions& o) {
   };
   auto probe_change_of = [&](std::size_t i) { return probe_delta(i).squaredNorm(); };
   auto probe_cost_of = [&](std::size_t i) { return (r0 - probe_delta(i)).squaredNorm() / floor_ss; };
-  // The coarse scans of the entries whose range ends move the model by more than one effective
+  // The scans of the entries whose range ends move the model by more than one effective
   // sample's noise (kappa in the stack's units): below that, no setting of the entry can be told
-  // from noise on this record.
+  // from noise on this record. First the points nearest the baseline, then every second point on
+  // the sides where a point flown so far improves on the nominal model; the others wait for the
+  // fine pass, so an entry that gets one is scanned at all its points as before.
   nlohmann::json scan_end_change = nlohmann::json::object();
   {
     std::vector<double> change(P, 0.0);
     for (std::size_t i = 0; i < probes.size(); ++i)
       if (scanned[probes[i].k] && run_error[first_probe + i].empty())
         change[probes[i].k] = std::max(change[probes[i].k], probe_change_of(i));
-    const std::size_t first_coarse = probes.size();
+    const std::size_t first_nearest = probes.size();
     for (int k = 0; k < P; ++k) {
       if (!scanned[k]) continue;
       scan_end_change[comps[k].label()] = change[k] / kappa;
-      if (change[k] > kappa)
-        for (double v : coarse_scan[k]) probes.push_back({k, v});
-      else
-        fine_scan[k].clear();  // not scanned further
+      if (change[k] > kappa) {
+        for (double v : nearest_scan[k]) probes.push_back({k, v});
+      } else {
+        coarse_scan[k].clear();  // not scanned further
+        fine_scan[k].clear();
+      }
+    }
+    fly_new_probes(first_nearest, "scans next to the nominal model");
+    auto side_improves = [&](int k, double v) {
+      const bool above = v > comps[k].baseline();
+      for (std::size_t i = 0; i < probes.size(); ++i)
+        if (probes[i].k == k && run_error[first_probe + i].empty() && (probes[i].value > comps[k].baseline()) == above &&
+            probe_cost_of(i) < ms0)
+          return true;
+      return false;
+    };
+    const std::size_t first_coarse = probes.size();
+    for (int k = 0; k < P; ++k) {
+      for (double v : coarse_scan[k]) {
+        if (side_improves(k, v)) probes.push_back({k, v});
+        else fine_scan[k].push_back(v);
+      }
       coarse_scan[k].clear();
     }
     fly_new_probes(first_coarse, "coarse scans");

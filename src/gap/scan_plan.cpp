@@ -16,7 +16,7 @@ ScanPlan scan_plan(double lo, double hi, double baseline, int intervals) {
   ScanPlan plan;
   for (const auto* side : {&below, &above})
     for (std::size_t j = 0; j < side->size(); ++j)
-      (j + 1 == side->size() ? plan.ends : j % 2 == 0 ? plan.coarse : plan.fine).push_back((*side)[j]);
+      (j + 1 == side->size() ? plan.ends : j == 0 ? plan.nearest : j % 2 == 0 ? plan.coarse : plan.fine).push_back((*side)[j]);
   return plan;
 }
 
