@@ -1,9 +1,11 @@
 // The flight experiment's model runs (src/gap/flight_experiment.h): a noisy model re-flies the
 // scenario with the replays' seed, so two seeds fly two flights; a model without noise flies
 // the one flight the commands make, whatever the seed, and a parameter (a constant gyro
-// offset) still reaches it.
+// offset) still reaches it. Re-flight and equation error on two threads give the channels of
+// the two done one after the other, bit for bit.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "gap/flight_experiment.h"
@@ -44,6 +46,28 @@ TEST(GapFlightExperiment, AModelWithoutNoiseFliesOneFlightWhateverTheSeed) {
   EXPECT_TRUE(same_log(f.a, f.b));
   const auto offset = f.ex.run_model({{"imu", {{"gyro_bias_rad_s", {0.0, 0.0, 0.02}}}}}, 1, scratch.path / "c");
   EXPECT_FALSE(same_log(f.a, offset.log));
+}
+
+TEST(GapFlightExperiment, TheReFlightAndTheEquationErrorOnTwoThreadsGiveTheSameChannels) {
+  const ScratchDir scratch("gap_flight_two_threads");
+  const FlightExperiment ex(short_hover(), FlightComparison::both);
+  const io::FlightLog record = ex.simulate({}, 3, scratch.path / "record");
+  const std::vector<double> grid = ex.grid(record, 50.0);
+  const EffectOverlay extra = {{"imu", {{"gyro_bias_rad_s", {0.0, 0.0, 0.02}}}}};
+  Experiment::ModelRun one, two;
+  const Eigen::MatrixXd a = ex.run_and_read(extra, 1, scratch.path / "one", record, grid, 1, one);
+  const Eigen::MatrixXd b = ex.run_and_read(extra, 1, scratch.path / "two", record, grid, 2, two);
+  ASSERT_EQ(a.cols(), static_cast<Eigen::Index>(ex.channels().size()));
+  ASSERT_EQ(a.rows(), b.rows());
+  ASSERT_EQ(a.cols(), b.cols());
+  int finite = 0;
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    const double x = a.data()[i], y = b.data()[i];
+    EXPECT_TRUE(x == y || (std::isnan(x) && std::isnan(y))) << i;
+    finite += std::isfinite(x);
+  }
+  EXPECT_GT(finite, a.size() / 2);
+  EXPECT_TRUE(same_log(one.log, two.log));
 }
 
 }  // namespace

@@ -4,6 +4,13 @@
 
 namespace hongsim::gap {
 
+Eigen::MatrixXd Experiment::run_and_read(const EffectOverlay& extra, std::uint64_t seed, const std::filesystem::path& work,
+                                         const io::FlightLog& record, const std::vector<double>& grid, int /*threads*/,
+                                         ModelRun& run) const {
+  run = run_model(extra, seed, work);
+  return model_channels(run, record, grid);
+}
+
 Eigen::MatrixXd experiment_residual(const std::vector<ChannelInfo>& channels, const Eigen::MatrixXd& data,
                                     const Eigen::MatrixXd& model) {
   Eigen::MatrixXd r(data.rows(), data.cols());

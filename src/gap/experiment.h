@@ -53,6 +53,13 @@ class Experiment {
   virtual ModelRun run_model(const EffectOverlay& extra, std::uint64_t seed, const std::filesystem::path& work) const = 0;
   virtual Eigen::MatrixXd model_channels(const ModelRun& run, const io::FlightLog& record,
                                          const std::vector<double>& grid) const = 0;
+  // run_model, then model_channels on `record`, the run left in `run`. With `threads` > 1 an
+  // experiment may do the two at once where they are independent (a flight's equation error
+  // needs no re-flight): a pass of replays leaves a core idle at its end, and a fit's trial
+  // point is one replay. The channels are the same either way.
+  virtual Eigen::MatrixXd run_and_read(const EffectOverlay& extra, std::uint64_t seed, const std::filesystem::path& work,
+                                       const io::FlightLog& record, const std::vector<double>& grid, int threads,
+                                       ModelRun& run) const;
 
   // A record the nominal model with `extra` would have produced, with the measurement's noise
   // drawn from `seed`: the noise floor's records.

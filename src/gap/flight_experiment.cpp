@@ -7,6 +7,7 @@
 #include "gap/measured_log.h"
 #include "gap/replay.h"
 #include "sim/metrics.h"
+#include "stand/parallel_jobs.h"
 
 namespace hongsim::gap {
 
@@ -83,6 +84,18 @@ Eigen::MatrixXd FlightExperiment::model_channels(const ModelRun& run, const io::
   return side_by_side(output() ? channel_matrix(run.log, grid) : Eigen::MatrixXd(grid.size(), 0),
                       equation() ? equation_error_model(scenario_, run.extra, record, grid, run.seed)
                                  : Eigen::MatrixXd(grid.size(), 0));
+}
+
+Eigen::MatrixXd FlightExperiment::run_and_read(const EffectOverlay& extra, std::uint64_t seed,
+                                               const std::filesystem::path& work, const io::FlightLog& record,
+                                               const std::vector<double>& grid, int threads, ModelRun& run) const {
+  if (threads < 2 || !output() || !equation()) return Experiment::run_and_read(extra, seed, work, record, grid, threads, run);
+  Eigen::MatrixXd equation_part;
+  run_parallel(2, 2, [&](int part) {
+    if (part == 0) run = run_model(extra, seed, work);
+    else equation_part = equation_error_model(scenario_, extra, record, grid, seed);
+  });
+  return side_by_side(channel_matrix(run.log, grid), equation_part);
 }
 
 io::FlightLog FlightExperiment::simulate(const EffectOverlay& extra, std::uint64_t seed,

@@ -42,6 +42,10 @@ class FlightExperiment : public Experiment {
   Eigen::MatrixXd data_channels(const io::FlightLog& record, const std::vector<double>& grid) const override;
   ModelRun run_model(const EffectOverlay& extra, std::uint64_t seed, const std::filesystem::path& work) const override;
   Eigen::MatrixXd model_channels(const ModelRun& run, const io::FlightLog& record, const std::vector<double>& grid) const override;
+  // The re-flight and the equation error on two threads (given two).
+  Eigen::MatrixXd run_and_read(const EffectOverlay& extra, std::uint64_t seed, const std::filesystem::path& work,
+                               const io::FlightLog& record, const std::vector<double>& grid, int threads,
+                               ModelRun& run) const override;
   io::FlightLog simulate(const EffectOverlay& extra, std::uint64_t seed, const std::filesystem::path& work) const override;
   std::vector<Regressor> regressors(const io::FlightLog& record, const std::vector<double>& grid) const override;
   nlohmann::json metrics(const io::FlightLog& log) const override;

@@ -207,14 +207,13 @@ GapResult run_gap(const GapOptions& o) {
     const auto dir = work / std::to_string(i);
     try {
       if (i == 0) {
-        nominal_run = ex.run_model({}, o.model_seed, dir);
-        y[0] = ex.model_channels(nominal_run, measured, grid);
+        y[0] = ex.run_and_read({}, o.model_seed, dir, measured, grid, o.threads, nominal_run);
       } else if (i < first_probe) {
         null_records[i - 1] = ex.simulate({}, o.model_seed + i, dir);
       } else {
         const Probe& pr = probes[i - first_probe];
-        const auto run = ex.run_model(components_overlay(comps, {pr.k}, {pr.value}), o.model_seed, dir);
-        y[i] = ex.model_channels(run, measured, grid);
+        Experiment::ModelRun run;
+        y[i] = ex.run_and_read(components_overlay(comps, {pr.k}, {pr.value}), o.model_seed, dir, measured, grid, o.threads, run);
       }
     } catch (const std::exception& e) {
       if (i < first_probe) throw;
@@ -486,8 +485,9 @@ GapResult run_gap(const GapOptions& o) {
   auto replay_at = [&](const std::vector<int>& use_k, const std::vector<double>& theta, Experiment::ModelRun& run,
                        const std::vector<ChannelStats>& stats) {
     const int id = fit_calls++;
-    run = ex.run_model(components_overlay(comps, use_k, theta), o.model_seed, work / ("fit" + std::to_string(id)));
-    return Eigen::VectorXd(stack(rows_where(experiment_residual(ch, y_meas, ex.model_channels(run, measured, grid)), train), stats));
+    const Eigen::MatrixXd y_run = ex.run_and_read(components_overlay(comps, use_k, theta), o.model_seed,
+                                                  work / ("fit" + std::to_string(id)), measured, grid, o.threads, run);
+    return Eigen::VectorXd(stack(rows_where(experiment_residual(ch, y_meas, y_run), train), stats));
   };
   auto evaluate = [&](const std::vector<int>& use_k, const std::vector<double>& theta, const std::vector<ChannelStats>& stats) {
     Experiment::ModelRun run;
