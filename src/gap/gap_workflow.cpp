@@ -482,6 +482,44 @@ GapResult run_gap(const GapOptions& o) {
     st_coarse[c].active = st[c].active && ch[c].coarse;
     if (st_coarse[c].active) floor_ss_coarse += st[c].n_eff;
   }
+  // The coarse channels' own linear picture. Far from the truth the other channels' cost can be
+  // rugged: a stand with a Kv 1.3 % off (474 hidden, scan points 456 and 480) leaves the lead-lag
+  // transients as far off as 6 % does (1.6e5 x the floor either way), so no scan point's secant
+  // explains anything on all channels, and a battery's resistance was named instead. On the
+  // revolution means the scan point nearest the truth shows. Each step also fits the entry this
+  // picture ranks first, if the full one has not put it among the candidates.
+  SelectionProblem sp_coarse;
+  std::vector<bool> coarse_row;  // per stacked row: of a coarse channel
+  for (int c : active) coarse_row.insert(coarse_row.end(), static_cast<std::size_t>(resid0_train.rows()), st_coarse[c].active);
+  auto coarse_rows = [&](const Eigen::VectorXd& v) {
+    std::vector<double> out;
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+      if (coarse_row[static_cast<std::size_t>(i)]) out.push_back(v[i]);
+    return Eigen::VectorXd(Eigen::Map<Eigen::VectorXd>(out.data(), static_cast<Eigen::Index>(out.size())));
+  };
+  if (floor_ss_coarse > 0) {
+    const Eigen::VectorXd r0_coarse = coarse_rows(r0);
+    std::vector<int> coarse_probe(P, -1);
+    std::vector<double> coarse_cost(probes.size(), 0.0);
+    for (std::size_t i = 0; i < probes.size(); ++i) {
+      if (!run_error[first_probe + i].empty()) continue;
+      coarse_cost[i] = (r0_coarse - coarse_rows(probe_delta(i))).squaredNorm();
+      const int k = probes[i].k, j = coarse_probe[k];
+      auto key = [&](std::size_t q) {  // as chosen_probe's: improving probes first, by cost; then by nearness
+        const bool improves = coarse_cost[q] < r0_coarse.squaredNorm();
+        return std::make_pair(improves ? 0 : 1, improves ? coarse_cost[q] : std::fabs(probes[q].value - comps[k].baseline()));
+      };
+      if (j < 0 || key(i) < key(j)) coarse_probe[k] = static_cast<int>(i);
+    }
+    sp_coarse.S = Eigen::MatrixXd::Zero(r0_coarse.size(), P);
+    for (int k = 0; k < P; ++k)
+      if (const int i = coarse_probe[k]; i >= 0)
+        sp_coarse.S.col(k) = coarse_rows(probe_delta(static_cast<std::size_t>(i))) / (probes[i].value - comps[k].baseline());
+    for (std::size_t i = 0; i < sp.block.size(); ++i)
+      if (coarse_row[i]) sp_coarse.block.push_back(sp.block[i]);
+    sp_coarse.floor_ss = floor_ss_coarse;
+    sp_coarse.kappa = kappa;
+  }
   auto replay_at = [&](const std::vector<int>& use_k, const std::vector<double>& theta, Experiment::ModelRun& run,
                        const std::vector<ChannelStats>& stats) {
     const int id = fit_calls++;
@@ -640,6 +678,21 @@ GapResult run_gap(const GapOptions& o) {
         const SelectionStep rival = next_entry(without, chosen, o.selection);
         if (rival.entry < 0 || rival.explained < kRivalShare * step.explained) break;
         candidates.push_back(rival);
+      }
+    }
+    if (floor_ss_coarse > 0) {
+      sp_coarse.r = coarse_rows(r_now);
+      sp_coarse.groups = sp.groups;
+      sp_coarse.reference_excess = std::max(0.0, sp_coarse.r.squaredNorm() - floor_ss_coarse);
+      const SelectionStep coarse_best = next_entry(sp_coarse, chosen, o.selection);
+      const bool known = std::any_of(candidates.begin(), candidates.end(), [&](const SelectionStep& c) { return c.entry == coarse_best.entry; });
+      if (coarse_best.entry >= 0 && !known) {
+        // Its statistics on all channels, as every step's, where it passes there alone.
+        SelectionProblem alone = sp;
+        for (std::size_t e = 0; e < alone.groups.size(); ++e)
+          if (static_cast<int>(e) != coarse_best.entry) alone.groups[e].clear();
+        const SelectionStep full = next_entry(alone, chosen, o.selection);
+        candidates.push_back(full.entry >= 0 ? full : coarse_best);
       }
     }
     struct Trial {

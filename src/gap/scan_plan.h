@@ -8,7 +8,7 @@
 // - the coarse scan, every second point outwards from there, on a side where the nearest point
 //   or the end improves on the nominal model: on a cost convex along the side, the nearest point
 //   fails to improve only where the minimum lies within half its distance, and the end fails
-//   too only where it lies outside (the 20 s budget case skips 8 of 10 such points);
+//   too only where it lies outside (the 20 s budget case: 128 -> 119 replays, same fit);
 // - the rest, for the few entries whose scan so far explains the residual best. A fine scan only
 //   pays where a fit will start from it (its vertex, gap/scan_vertex.h); of the 24-entry hover
 //   library's 108 scan points, most show a cost far above the nominal model's, where a finer
