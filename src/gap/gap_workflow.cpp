@@ -397,8 +397,20 @@ GapResult run_gap(const GapOptions& o) {
   nlohmann::json scans = nlohmann::json::object();
   std::vector<bool> has_sensitivity(P, false);
   // Per component the probe whose secant is used: the best one of a scan if any improves on the
-  // nominal model, else the one nearest the baseline (the local slope).
-  std::vector<int> chosen_probe(P, -1);
+  // nominal model's `nominal_cost`, else the one nearest the baseline (the local slope).
+  auto choose_probes = [&](const std::vector<double>& cost, double nominal_cost) {
+    std::vector<int> chosen_by_cost(P, -1);
+    for (std::size_t i = 0; i < probes.size(); ++i) {
+      if (!run_error[first_probe + i].empty()) continue;
+      const int k = probes[i].k, j = chosen_by_cost[k];
+      auto key = [&](std::size_t q) {  // improving probes first, by cost; then by nearness
+        const bool improves = cost[q] < nominal_cost;
+        return std::make_pair(improves ? 0 : 1, improves ? cost[q] : std::fabs(probes[q].value - comps[k].baseline()));
+      };
+      if (j < 0 || key(i) < key(j)) chosen_by_cost[k] = static_cast<int>(i);
+    }
+    return chosen_by_cost;
+  };
   std::vector<double> probe_cost(probes.size(), 0.0);
   for (std::size_t i = 0; i < probes.size(); ++i) {
     const Probe& pr = probes[i];
@@ -409,13 +421,8 @@ GapResult run_gap(const GapOptions& o) {
     }
     probe_cost[i] = probe_cost_of(i);
     scans[c.label()].push_back({{"value", pr.value}, {"ms_over_floor", probe_cost[i]}});
-    const int j = chosen_probe[pr.k];
-    auto key = [&](std::size_t q) {  // improving probes first, by cost; then by nearness
-      const bool improves = probe_cost[q] < ms0;
-      return std::make_pair(improves ? 0 : 1, improves ? probe_cost[q] : std::fabs(probes[q].value - c.baseline()));
-    };
-    if (j < 0 || key(i) < key(j)) chosen_probe[pr.k] = static_cast<int>(i);
   }
+  const std::vector<int> chosen_probe = choose_probes(probe_cost, ms0);
   for (int k = 0; k < P; ++k) {
     const int i = chosen_probe[k];
     if (i < 0) continue;
@@ -499,18 +506,10 @@ GapResult run_gap(const GapOptions& o) {
   };
   if (floor_ss_coarse > 0) {
     const Eigen::VectorXd r0_coarse = coarse_rows(r0);
-    std::vector<int> coarse_probe(P, -1);
     std::vector<double> coarse_cost(probes.size(), 0.0);
-    for (std::size_t i = 0; i < probes.size(); ++i) {
-      if (!run_error[first_probe + i].empty()) continue;
-      coarse_cost[i] = (r0_coarse - coarse_rows(probe_delta(i))).squaredNorm();
-      const int k = probes[i].k, j = coarse_probe[k];
-      auto key = [&](std::size_t q) {  // as chosen_probe's: improving probes first, by cost; then by nearness
-        const bool improves = coarse_cost[q] < r0_coarse.squaredNorm();
-        return std::make_pair(improves ? 0 : 1, improves ? coarse_cost[q] : std::fabs(probes[q].value - comps[k].baseline()));
-      };
-      if (j < 0 || key(i) < key(j)) coarse_probe[k] = static_cast<int>(i);
-    }
+    for (std::size_t i = 0; i < probes.size(); ++i)
+      if (run_error[first_probe + i].empty()) coarse_cost[i] = (r0_coarse - coarse_rows(probe_delta(i))).squaredNorm();
+    const std::vector<int> coarse_probe = choose_probes(coarse_cost, r0_coarse.squaredNorm());
     sp_coarse.S = Eigen::MatrixXd::Zero(r0_coarse.size(), P);
     for (int k = 0; k < P; ++k)
       if (const int i = coarse_probe[k]; i >= 0)
